@@ -4,7 +4,8 @@
 Usage: test_transaction.py --bin BUILD_DIR --source SOURCE_DIR TEST
        (TEST: kill, stale, lock, staging, journal, symlink, disk, room)
 
-  kill     a 25-body case (60 frequencies by default, --frequencies N: the issue's 2000 take minutes on two cores),
+  kill     a 25-body case of 2000 frequencies (the issue's size; --frequencies N for a quicker look: about 7 minutes
+           on the idle 2-core machine, 11 minutes of CPU),
            alternately written with two frequency sets (so that a write also removes the other set's folders),
            killed with SIGKILL at 20 random instants (fixed seed) of its write: each waits for the start of one of
            the three phases the journal marks, in the killed run itself (staging: the staging folder has appeared;
@@ -670,7 +671,7 @@ def main() -> int:
     ap = argparse.ArgumentParser()
     ap.add_argument("--bin", required=True)
     ap.add_argument("--source", required=True)
-    ap.add_argument("--frequencies", type=int, default=60)
+    ap.add_argument("--frequencies", type=int, default=2000)
     ap.add_argument("--kills", type=int, default=20)
     ap.add_argument("--pairs", type=int, default=30)
     ap.add_argument("test", choices=["kill", "stale", "lock", "staging", "disk", "symlink", "room", "journal"])
