@@ -80,7 +80,7 @@ foreach(t kill stale lock staging journal symlink disk room)
   set_tests_properties(transaction_${t} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 endforeach()
 # The kill test writes the issue's 25 bodies x 2000 frequencies 80 times: 15 minutes wall under a load of 10.
-set_tests_properties(transaction_kill PROPERTIES TIMEOUT 3600)
+set_tests_properties(transaction_kill PROPERTIES TIMEOUT 3600 COST 10000)  # started first by ctest -j
 # Names that become paths (bodies, hydroBody, sea states, points, absorbers) stay plain names.
 add_test(NAME pathNames
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/errors/test_path_names.py --bin $<TARGET_FILE_DIR:oFreq>)
