@@ -42,6 +42,27 @@ void checkPathName(std::string_view name, const SourceLocation& where, std::stri
                                 why);
 }
 
+namespace {
+
+bool startsKeyword(char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+}
+
+}  // namespace
+
+bool isKeywordPathName(std::string_view name) {
+    return isPathName(name) && startsKeyword(name[0]);
+}
+
+void checkKeywordPathName(std::string_view name, const SourceLocation& where, std::string_view what) {
+    checkPathName(name, where, what);
+    if (!startsKeyword(name[0]))
+        throw InputError(where, "found the " + std::string(what) + " name '" + quoteInput(name) +
+                                    "', expected a name that starts with a letter or '_': it is also a keyword of "
+                                    "constant/bodies, where a name that starts with '" +
+                                    quoteInput(name.substr(0, 1)) + "' can read as a number");
+}
+
 std::string nameList(const std::vector<std::string>& names, std::size_t total) {
     std::string s = "(";
     for (std::size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + quoteInput(names[i]);

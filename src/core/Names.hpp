@@ -23,6 +23,12 @@ bool isPathName(std::string_view name);
 // "sea state", "point", ...
 void checkPathName(std::string_view name, const SourceLocation& where, std::string_view what);
 
+// checkPathName for a name that an importer also writes as a dictionary keyword (a body of constant/bodies, its
+// hydroBody): it must then start with a letter or '_' as well, since 9lives or -1x would read as a number there.
+// One message either way: "found the <what> name '...', expected ...".
+bool isKeywordPathName(std::string_view name);
+void checkKeywordPathName(std::string_view name, const SourceLocation& where, std::string_view what);
+
 // "(a, b, c)" for messages that list what exists ("expected one of the bodies (a, b, c)"): each name quoted,
 // and "... and N more" when `total` (the number of names there are) exceeds the names given.
 std::string nameList(const std::vector<std::string>& names, std::size_t total);

@@ -1,5 +1,7 @@
 #include "importers/ImportedCase.hpp"
 
+#include <algorithm>
+#include <array>
 #include <iostream>
 #include <stdexcept>
 #include <utility>
@@ -99,7 +101,46 @@ std::string foamHeader(const char* cls, const char* location, const std::string&
            ";\n    location    \"" + location + "\";\n    object      " + object + ";\n}\n";
 }
 
+constexpr const char* inertiaNames[6] = {"Ixx", "Ixy", "Ixz", "Iyy", "Iyz", "Izz"};
+constexpr int inertiaRow[6] = {0, 0, 0, 1, 1, 2}, inertiaCol[6] = {0, 1, 2, 1, 2, 2};
+
+// Which of (Ixx Ixy Ixz Iyy Iyz Izz) a body with `dofs` (empty: all six) uses: I_kl for kept rotations k and l.
+std::array<bool, 6> usedComponents(const std::vector<Dof>& dofs) {
+    bool kept[3] = {dofs.empty(), dofs.empty(), dofs.empty()};
+    for (Dof d : dofs)
+        if (isRotation(d)) kept[dofIndex(d) - 3] = true;
+    std::array<bool, 6> used{};
+    for (int c = 0; c < 6; ++c) used[static_cast<std::size_t>(c)] = kept[inertiaRow[c]] && kept[inertiaCol[c]];
+    return used;
+}
+
+// The inertia as the list (Ixx Ixy Ixz Iyy Iyz Izz); for a body with a DOF subset, the components its rotations
+// use as { Iyy ...; } (docs/case-format.md), none when it only translates: what a dataset of those DOFs
+// determines, nothing it does not.
+void inertiaText(std::string& s, const ImportedBody& b) {
+    const std::array<bool, 6> used = usedComponents(b.dofs);
+    const bool all = std::all_of(used.begin(), used.end(), [](bool u) { return u; });
+    if (std::none_of(used.begin(), used.end(), [](bool u) { return u; })) return;
+    s += all ? "    inertia         (" : "    inertia         {";
+    for (int c = 0, n = 0; c < 6; ++c) {
+        if (!used[static_cast<std::size_t>(c)]) continue;
+        if (n++ || !all) s += ' ';
+        if (!all) s += std::string(inertiaNames[c]) + ' ';
+        num(s, b.inertia(inertiaRow[c], inertiaCol[c]));
+        if (!all) s += ';';
+    }
+    s += all ? ");\n" : " }\n";
+}
+
 }  // namespace
+
+std::string usedInertiaComponents(const std::vector<Dof>& dofs) {
+    const std::array<bool, 6> used = usedComponents(dofs);
+    std::string s;
+    for (int c = 0; c < 6; ++c)
+        if (used[static_cast<std::size_t>(c)]) s += (s.empty() ? "" : " ") + std::string(inertiaNames[c]);
+    return s;
+}
 
 std::string hydroDataText(const HydroDatabase& db) {
     std::string s = foamHeader("hydroData", "constant/hydroData", db.name);
@@ -169,14 +210,9 @@ std::string bodiesText(const std::vector<ImportedBody>& bodies, const std::strin
         if (!b.comment.empty()) s += "    // " + b.comment + "\n";
         s += "    mass            ";
         num(s, b.mass);
-        s += ";\n    inertia         (";
-        const Matrix3& I = b.inertia;
-        const double v[6] = {I(0, 0), I(0, 1), I(0, 2), I(1, 1), I(1, 2), I(2, 2)};
-        for (int k = 0; k < 6; ++k) {
-            if (k) s += ' ';
-            num(s, v[k]);
-        }
-        s += ");\n    centreOfMass    " + vec(b.centreOfMass) + ";\n    referencePoint  " + vec(b.referencePoint) + ";\n";
+        s += ";\n";
+        inertiaText(s, b);
+        s += "    centreOfMass    " + vec(b.centreOfMass) + ";\n    referencePoint  " + vec(b.referencePoint) + ";\n";
         if (!b.dofs.empty()) s += "    dofs            " + dofsText(b.dofs) + ";\n";
         if (!b.hydroBody.empty()) s += "    hydroBody       " + b.hydroBody + ";\n";
         if (!b.forces.empty()) {

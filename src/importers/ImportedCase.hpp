@@ -18,7 +18,7 @@ struct ImportedBody {
     Matrix3 inertia = Matrix3::Zero();       // about the centre of mass
     Vector3 centreOfMass = Vector3::Zero();
     Vector3 referencePoint = Vector3::Zero();
-    std::vector<Dof> dofs;                   // empty: all six
+    std::vector<Dof> dofs;                   // empty: all six; a subset writes only the inertia it uses
     std::string hydroBody;                   // empty: none
     std::vector<std::string> forces;         // reactive forces of ImportedCase::forces
     std::string comment;                     // where the numbers came from
@@ -44,7 +44,12 @@ ImportedBody rigidBodyFromMassMatrix(const Matrix6& m, const Vector3& referenceP
 
 // The text of constant/hydroData/<db.name> (class hydroData; docs/hydro-data.md), numbers to 17 digits.
 std::string hydroDataText(const HydroDatabase& db);
+// constant/bodies: the inertia of a body with a DOF subset as the components its rotations use ({ Iyy ...; },
+// docs/case-format.md), none for a body that only translates.
 std::string bodiesText(const std::vector<ImportedBody>& bodies, const std::string& header);
+// The names of the inertia components a body with `dofs` (empty: all six) uses, "Iyy" for (surge heave pitch),
+// as bodiesText writes them; empty when it has no rotation.
+std::string usedInertiaComponents(const std::vector<Dof>& dofs);
 std::string forcesText(const std::vector<ImportedForce>& forces, const std::string& header);
 
 // The starter system/controlDict an import writes into a case that has none: the run on the database's own

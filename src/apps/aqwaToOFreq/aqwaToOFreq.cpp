@@ -1,11 +1,11 @@
 // aqwaToOFreq: imports an ANSYS AQWA-LINE listing (.LIS) into an oFreq case: the hydrodynamic database of the
 // structure (constant/hydroData/<body>) and its mass properties (constant/bodies), both about its CoG.
-#include <cctype>
 #include <filesystem>
 #include <iostream>
 #include <string>
 
 #include "core/Errors.hpp"
+#include "core/Names.hpp"
 #include "importers/ImportedCase.hpp"
 #include "importers/TextFile.hpp"
 #include "importers/aqwa/AqwaImport.hpp"
@@ -28,13 +28,6 @@ const char* usage =
     "  -case DIR   the case directory (must exist)\n"
     "  -body NAME  the body and database name (default: the listing's file name without extension)\n"
     "  -help       print this message\n";
-
-bool validName(const std::string& s) {
-    if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
-    for (char c : s)
-        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
-    return true;
-}
 
 int fail(const std::string& message) {
     std::cerr << "aqwaToOFreq: error: " << message << '\n';
@@ -71,9 +64,14 @@ int main(int argc, char** argv) {
     std::error_code ec;
     if (!fs::is_directory(caseDir, ec))
         return fail("found no case directory " + caseDir + ", expected an existing directory (-case DIR)");
-    if (body.empty()) body = fs::path(listing).stem().string();
-    if (!validName(body))
-        return fail("found the body name '" + body + "', expected letters, digits and _ (give -body NAME)");
+    const bool named = !body.empty();
+    if (!named) body = fs::path(listing).stem().string();
+    try {
+        // The one rule for names that become paths (core/Names); the body's is also a keyword of constant/bodies.
+        checkKeywordPathName(body, {"", 0, 0, named ? "-body" : ""}, "body");
+    } catch (const InputError& e) {
+        return fail(e.what() + std::string(named ? "" : " (the listing's file name: give -body NAME)"));
+    }
     try {
         std::cout << "aqwaToOFreq " << OFREQ_VERSION << ": ANSYS AQWA-LINE listing -> oFreq case\n"
                   << "case: " << caseDir << "\n\nreading " << listing << '\n';

@@ -20,6 +20,6 @@ if(NOT TARGET ofreqCapytaine)
   endif()
 
   add_library(ofreqCapytaine STATIC
-    NetcdfHeader.cpp IsolatedRead.cpp NetcdfFile.cpp LabelledArray.cpp BodyLayout.cpp Conventions.cpp CapytaineDataset.cpp CapytaineImport.cpp)
+    NetcdfHeader.cpp IsolatedRead.cpp NetcdfFile.cpp LabelledArray.cpp BodyLayout.cpp MassMatrixSplit.cpp Conventions.cpp CapytaineDataset.cpp CapytaineImport.cpp)
   target_link_libraries(ofreqCapytaine PUBLIC ofreqImport PRIVATE ofreqNetcdf)
 endif()

@@ -5,8 +5,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/Names.hpp"
 #include "importers/capytaine/BodyLayout.hpp"
 #include "importers/capytaine/Conventions.hpp"
+#include "importers/capytaine/MassMatrixSplit.hpp"
 #include "writers/NumberFormat.hpp"
 
 namespace ofreq::import::capytaine {
@@ -30,12 +32,14 @@ std::string quote(const std::string& s) {
     return out + "\"";
 }
 
-// A name oFreq can use as a dictionary keyword and a file name in constant/hydroData.
-bool usableName(const std::string& s) {
-    if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
-    for (char c : s)
-        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) return false;
-    return true;
+// A body's name becomes a file name in constant/hydroData and a keyword of constant/bodies: the one rule of
+// core/Names, with where the name came from (the option, or the dataset and how to rename).
+void checkBodyName(const std::string& name, const std::string& option, const std::string& origin) {
+    try {
+        checkKeywordPathName(name, {"", 0, 0, option}, "body");
+    } catch (const InputError& e) {
+        throw InputError(e.where(), e.message() + origin);
+    }
 }
 
 std::string dofList(const std::vector<Dof>& dofs) {
@@ -52,11 +56,8 @@ std::vector<std::string> caseNames(const BodyLayout& layout, const ImportOptions
             throw InputError({"", 0, 0, "-bodies"},
                              "found -bodies for a single-body dataset (" + file + "), expected -body NAME");
         names.push_back(!o.body.empty() ? o.body : o.defaultName);
-        if (!usableName(names[0]))
-            throw InputError(
-                {"", 0, 0, o.body.empty() ? "" : "-body"},
-                "found the body name '" + names[0] + "'" + (o.body.empty() ? " (the file's stem)" : "") +
-                    ", expected a name of letters, digits, _ - . starting with a letter or _ (give -body NAME)");
+        checkBodyName(names[0], o.body.empty() ? "" : "-body",
+                      o.body.empty() ? " (the file's stem: give -body NAME)" : "");
         return names;
     }
     if (!o.body.empty())
@@ -69,17 +70,38 @@ std::vector<std::string> caseNames(const BodyLayout& layout, const ImportOptions
                                                     " (one per body of the dataset, in order)");
     for (std::size_t b = 0; b < layout.bodies.size(); ++b) {
         names.push_back(o.bodies.empty() ? layout.bodies[b].name : o.bodies[b]);
-        if (!usableName(names[b]))
-            throw InputError({"", 0, 0, o.bodies.empty() ? "" : "-bodies"},
-                             "found the body name '" + names[b] + "'" + (o.bodies.empty() ? " in the DOF names" : "") +
-                                 ", expected a name of letters, digits, _ - . starting with a letter or _" +
-                                 (o.bodies.empty() ? " (rename with -bodies (a b ...))" : ""));
+        checkBodyName(names[b], o.bodies.empty() ? "" : "-bodies",
+                      o.bodies.empty() ? " (in the DOF names: rename with -bodies (a b ...))" : "");
         for (std::size_t c = 0; c < b; ++c)
             if (names[c] == names[b])
                 throw InputError({"", 0, 0, "-bodies"},
                                  "found the name " + names[b] + " twice, expected distinct names");
     }
     return names;
+}
+
+// What a body with a DOF subset leaves out of constant/bodies, and why it does not change its equations: the
+// centre-of-mass components no coupling of its DOFs holds, and the inertia components no rotation it keeps uses.
+void logUndetermined(std::vector<std::string>& log, const std::string& name, const std::vector<Dof>& dofs,
+                     const MassSplit& split, const std::string& otherwiseFrom) {
+    if (dofs.size() == 6) return;
+    bool kept[3] = {false, false, false};
+    for (Dof d : dofs)
+        if (isRotation(d)) kept[dofIndex(d) - 3] = true;
+    static constexpr const char* axis[3] = {"x", "y", "z"};
+    for (int j = 0; j < 3; ++j) {
+        if (split.centreFound[static_cast<std::size_t>(j)]) continue;
+        // r_j enters the rotational block J_kk of every kept rotation k other than about axis j.
+        const bool enters = (j != 0 && kept[0]) || (j != 1 && kept[1]) || (j != 2 && kept[2]);
+        log.push_back("body " + name + ": centreOfMass " + axis[j] + " not in inertia_matrix (the DOFs " +
+                      dofList(dofs) + " have no " + couplingsOf(j) + " coupling), so taken from " + otherwiseFrom +
+                      (enters ? ": the inertia is about that point, so the equations of these DOFs are the dataset's"
+                              : ": the equations of these DOFs do not depend on it"));
+    }
+    const std::string written = usedInertiaComponents(dofs);
+    log.push_back("body " + name + ": inertia " +
+                  (written.empty() ? std::string("not written (no rotational DOF)")
+                                   : "{ " + written + " } only, the components the DOFs " + dofList(dofs) + " use"));
 }
 
 bool samePoint(const Vector3& a, const Vector3& b) {
@@ -247,61 +269,72 @@ ImportResult convertCapytaineDataset(const CapytaineDataset& ds, const ImportOpt
         result.imported.databases.push_back(std::move(db));
     }
 
-    // Mass properties: each body's 6x6 block of inertia_matrix, about its reference point.
+    // Mass properties: each body's block of inertia_matrix on its DOFs, about its reference point.
     if (o.hydroOnly) {
         log.push_back("constant/bodies: not written (-hydroOnly)");
     } else if (!ds.inertiaMatrix) {
         log.push_back("constant/bodies: not written (the dataset has no inertia_matrix)");
+    } else if (const auto rotor = std::find_if(
+                   layout.bodies.begin(), layout.bodies.end(),
+                   [](const BodyDofs& me) { return std::all_of(me.dofs.begin(), me.dofs.end(), isRotation); });
+               rotor != layout.bodies.end()) {
+        // No translation, no mass: inertia_matrix holds only J = I_G + m (|r|^2 I - r r^T) about the reference
+        // point, from which neither m nor G can be had. A body of constant/bodies needs both, and a made-up
+        // mass would be wrong the moment a translation is added, so nothing is written (every body or none).
+        const std::string& name = names[static_cast<std::size_t>(rotor - layout.bodies.begin())];
+        log.push_back("warning: constant/bodies: not written: body " + name + " has only rotational DOFs " +
+                      dofList(rotor->dofs) + ", so inertia_matrix holds its moments of inertia about the reference " +
+                      "point but no mass; write constant/bodies by hand (mass, centreOfMass, inertia about it)");
     } else {
-        bool allSix = true;
-        for (const BodyDofs& me : layout.bodies) allSix = allSix && me.dofs.size() == 6;
-        if (!allSix) {
-            log.push_back(
-                "constant/bodies: not written (a body without all six DOFs has no full mass matrix in "
-                "inertia_matrix; write constant/bodies by hand)");
-        } else {
-            const MatrixX& m = *ds.inertiaMatrix;
-            const double size = m.cwiseAbs().maxCoeff();
-            for (std::size_t b = 0; b < nb; ++b)
-                for (std::size_t c = 0; c < nb; ++c)
-                    if (c != b && block(m, layout.bodies[b], layout.bodies[c]).cwiseAbs().maxCoeff() > 1e-9 * size)
-                        throw InputError(
-                            {ds.file, 0, 0, "inertia_matrix"},
-                            "found a non-zero block between bodies " + names[b] + " and " + names[c] +
-                                ", expected a block-diagonal matrix (rigid bodies; use -hydroOnly to skip it)");
-            for (std::size_t b = 0; b < nb; ++b) {
-                const BodyDofs& me = layout.bodies[b];
-                Matrix6 m6;
-                for (int p = 0; p < 6; ++p)
-                    for (int q = 0; q < 6; ++q)
-                        m6(p, q) = m(static_cast<Eigen::Index>(
-                                         me.index[static_cast<std::size_t>(findDof(me.dofs, static_cast<Dof>(p)))]),
-                                     static_cast<Eigen::Index>(
-                                         me.index[static_cast<std::size_t>(findDof(me.dofs, static_cast<Dof>(q)))]));
-                ImportedBody body;
-                try {
-                    body = rigidBodyFromMassMatrix(m6, reference[b], "6x6 block");
-                } catch (const std::runtime_error& e) {
-                    throw InputError({ds.file, 0, 0, "inertia_matrix"},
-                                     "found a block for body " + names[b] + " that is not a rigid-body mass matrix (" +
-                                         e.what() + "), expected [[m I, -m S(r)], [m S(r), I]] about the reference " +
-                                         "point (use -hydroOnly to skip it)");
+        const MatrixX& m = *ds.inertiaMatrix;
+        const double size = m.cwiseAbs().maxCoeff();
+        for (std::size_t b = 0; b < nb; ++b)
+            for (std::size_t c = 0; c < nb; ++c)
+                if (c != b && block(m, layout.bodies[b], layout.bodies[c]).cwiseAbs().maxCoeff() > 1e-9 * size)
+                    throw InputError(
+                        {ds.file, 0, 0, "inertia_matrix"},
+                        "found a non-zero block between bodies " + names[b] + " and " + names[c] +
+                            ", expected a block-diagonal matrix (rigid bodies; use -hydroOnly to skip it)");
+        for (std::size_t b = 0; b < nb; ++b) {
+            const BodyDofs& me = layout.bodies[b];
+            // A centre-of-mass component that the DOFs' couplings do not hold: the dataset's center_of_mass
+            // (Capytaine 3.x) where it has one, else the reference point's.
+            Vector3 otherwise = reference[b];
+            std::string otherwiseFrom = "the reference point";
+            for (const auto& [who, c] : ds.centresOfMass)
+                if (who == me.name || (nb == 1 && ds.centresOfMass.size() == 1)) {
+                    otherwise = c;
+                    otherwiseFrom = "the dataset's center_of_mass";
                 }
-                body.name = names[b];
-                body.hydroBody = names[b];
-                body.comment = "from inertia_matrix of " + ds.file + " (Capytaine), about the reference point";
-                log.push_back("body " + names[b] + ": mass " + num(body.mass) + " kg, centreOfMass " +
-                              point(body.centreOfMass) + " (from inertia_matrix about the reference point)");
-                // Capytaine 3.x also stores center_of_mass: the matrix and it must tell the same story.
-                for (const auto& [who, c] : ds.centresOfMass) {
-                    if (!(who == me.name || (nb == 1 && ds.centresOfMass.size() == 1))) continue;
-                    if ((c - body.centreOfMass).norm() > 1e-6 * std::max(1.0, c.norm()))
-                        log.push_back("warning: body " + names[b] + ": the centre of mass in inertia_matrix " +
-                                      point(body.centreOfMass) + " differs from the dataset's center_of_mass " +
-                                      point(c) + "; constant/bodies uses inertia_matrix's");
-                }
-                result.imported.bodies.push_back(std::move(body));
+            MassSplit split;
+            try {
+                split = splitMassMatrix(block(m, me, me), me.dofs, reference[b], otherwise, names[b]);
+            } catch (const std::runtime_error& e) {
+                throw InputError({ds.file, 0, 0, "inertia_matrix"},
+                                 e.what() + std::string(" ([[m I, -m S(r)], [m S(r), J]] about the reference point; "
+                                                        "use -hydroOnly to skip it)"));
             }
+            ImportedBody body;
+            body.name = names[b];
+            body.hydroBody = names[b];
+            body.mass = split.mass;
+            body.centreOfMass = split.centreOfMass;
+            body.inertia = split.inertia;
+            body.referencePoint = reference[b];
+            if (me.dofs.size() < 6) body.dofs = me.dofs;
+            body.comment = "from inertia_matrix of " + ds.file + " (Capytaine), about the reference point";
+            log.push_back("body " + names[b] + ": mass " + num(body.mass) + " kg, centreOfMass " +
+                          point(body.centreOfMass) + " (from inertia_matrix about the reference point)");
+            logUndetermined(log, names[b], me.dofs, split, otherwiseFrom);
+            // Capytaine 3.x also stores center_of_mass: the matrix and it must tell the same story.
+            for (const auto& [who, c] : ds.centresOfMass) {
+                if (!(who == me.name || (nb == 1 && ds.centresOfMass.size() == 1))) continue;
+                if ((c - body.centreOfMass).norm() > 1e-6 * std::max(1.0, c.norm()))
+                    log.push_back("warning: body " + names[b] + ": the centre of mass in inertia_matrix " +
+                                  point(body.centreOfMass) + " differs from the dataset's center_of_mass " + point(c) +
+                                  "; constant/bodies uses inertia_matrix's");
+            }
+            result.imported.bodies.push_back(std::move(body));
         }
     }
     return result;

@@ -7,6 +7,7 @@
 #include <optional>
 #include <set>
 
+#include "core/Names.hpp"
 #include "core/Text.hpp"
 #include "importers/aqwa/WaveNumber.hpp"
 #include "importers/nemoh/NemohCal.hpp"
@@ -30,12 +31,6 @@ std::string quote(const std::string& s) {
     std::string q = "\"";
     for (char c : s) q += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
     return q + "\"";
-}
-
-bool validName(const std::string& s) {
-    if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
-    return std::all_of(s.begin(), s.end(),
-                       [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
 }
 
 // "mesh\float.dat" -> "float"
@@ -207,16 +202,19 @@ NemohImport importNemoh(const fs::path& dir, const std::string& dirLabel, const 
         std::set<std::string> seen;
         for (const NemohBody& b : cal.bodies) names.push_back(meshStem(b.meshFile));
         bool usable = true;
-        for (const std::string& n : names) usable = usable && validName(n) && seen.insert(n).second;
+        for (const std::string& n : names) usable = usable && isKeywordPathName(n) && seen.insert(n).second;
         if (!usable)
             for (std::size_t b = 0; b < nb; ++b) names[b] = "body" + std::to_string(b + 1);
-    }
-    {
+    } else {
+        // -bodies: the one rule for names that become paths (core/Names), which are also keywords of
+        // constant/bodies.
         std::set<std::string> seen;
-        for (const std::string& n : names)
-            if (!validName(n) || !seen.insert(n).second)
-                throw InputError({calFile.name(), 0, 0, ""},
-                                 "found the body name '" + n + "', expected distinct names of letters, digits and _");
+        for (const std::string& n : names) {
+            checkKeywordPathName(n, {"", 0, 0, "-bodies"}, "body");
+            if (!seen.insert(n).second)
+                throw InputError({"", 0, 0, "-bodies"},
+                                 "found the body name '" + n + "' twice, expected distinct names");
+        }
     }
     if (!options.referencePoints.empty() && options.referencePoints.size() != nb)
         throw InputError({calFile.name(), 0, 0, ""}, "found " + std::to_string(options.referencePoints.size()) +

@@ -147,6 +147,17 @@ def main():
 
         expect_error("an unknown option", imp, case, args.lis, r"found the unknown option -rho", extra=("-rho", "1"))
         expect_error("a bad body name", imp, case, args.lis, r"found the body name '1box'", extra=("-body", "1box"))
+        # -body follows the one rule for names that become paths (core/Names: checkPathName): never a name that
+        # leaves constant/hydroData, and the message quotes at most 80 characters of it.
+        victim = os.path.join(tmp, "victim")
+        for label, name, why in (("..", "..", r"it starts with '\.'"), ("a slash", "a/b", r"it holds '/'"),
+                                 ("an absolute path", victim, r"it holds '/'"),
+                                 ("a 300-character name", "x" * 300, r"it has 300 characters")):
+            expect_error(f"-body with {label}", imp, case, args.lis,
+                         r"^-body: found the body name '[^']{0,80}(\.\.\. \(\d+ bytes\))?', expected letters, "
+                         r"digits, '_', '-' and '\.' \(not first\), at most 100 characters, since it names a file or "
+                         r"folder; " + why + "$", extra=("-body", name))
+        check("-body with an absolute path wrote nothing there", not os.path.exists(victim))
         p = run([imp, "-case", os.path.join(tmp, "nocase"), args.lis])
         check("a missing case directory", p.returncode == 1 and "found no case directory" in p.stderr
               and not os.path.exists(os.path.join(tmp, "nocase")))

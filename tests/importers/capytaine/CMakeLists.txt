@@ -12,3 +12,8 @@ gtest_discover_tests(capytaineImportTest TEST_PREFIX "capytaineImportTest." DISC
 # oFreq, compare with conj(capytaine.post_pro.rao).
 add_test(NAME capytaineValidation
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validate_capytaine.py --bin $<TARGET_FILE_DIR:oFreq>)
+
+# A DOF-subset dataset (the barge with surge, heave, pitch only): constant/bodies against numpy's split of its
+# inertia_matrix, the RAOs against Capytaine's and against the full 6-DOF barge at heading 0.
+add_test(NAME capytaineSubsetValidation
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validate_subset.py --bin $<TARGET_FILE_DIR:oFreq>)

@@ -8,9 +8,9 @@
 
 #include <csignal>
 #include <cstdio>
-#include <functional>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "SyntheticDataset.hpp"
@@ -18,8 +18,9 @@
 #include "importers/capytaine/CapytaineDataset.hpp"
 #include "importers/capytaine/CapytaineImport.hpp"
 #include "importers/capytaine/Conventions.hpp"
-#include "importers/capytaine/LabelledArray.hpp"
 #include "importers/capytaine/IsolatedRead.hpp"
+#include "importers/capytaine/LabelledArray.hpp"
+#include "importers/capytaine/MassMatrixSplit.hpp"
 #include "importers/capytaine/NetcdfFile.hpp"
 
 using namespace ofreq;
@@ -379,6 +380,162 @@ TEST(CapytaineImport, BodiesFromTheInertiaMatrixAboutTheReferencePoint) {
     ImportOptions o;
     o.hydroOnly = true;
     EXPECT_TRUE(importFile(write(s, "rigid.nc"), o).imported.bodies.empty());
+}
+
+// ---- DOF-subset mass matrices (issue 7 item 6) -----------------------------------------------------------------
+// Blocks built by hand from m, r = G - p and I_G with the rigid-body mass matrix [[m I, -m S(r)], [m S(r), J]],
+// J = I_G - m S(r) S(r) = I_G + m (|r|^2 I - r r^T): (surge, pitch) = m r_z, (heave, pitch) = -m r_x,
+// (heave, roll) = m r_y, J_xx = Ixx + m (r_y^2 + r_z^2), J_yy = Iyy + m (r_x^2 + r_z^2), J_xy = Ixy - m r_x r_y.
+
+TEST(MassMatrixSplit, SurgeHeavePitchDeterminesMassXzAndIyy) {
+    // m = 2, r = (0.5, ?, -1), Iyy = 4: (surge, pitch) = -2, (heave, pitch) = -1, J_yy = 4 + 2 (0.25 + 1) = 6.5.
+    const MatrixX m = (MatrixX(3, 3) << 2, 0, -2, 0, 2, -1, -2, -1, 6.5).finished();
+    const Vector3 p(1, 2, 3);
+    const MassSplit s = splitMassMatrix(m, {Dof::surge, Dof::heave, Dof::pitch}, p, Vector3(7, 8, 9), "barge");
+    EXPECT_EQ(s.mass, 2);
+    EXPECT_EQ(s.centreOfMass, Vector3(1.5, 8, 2));  // y is not in the block: `otherwise`'s
+    EXPECT_EQ(s.centreFound, (std::array<bool, 3>{true, false, true}));
+    EXPECT_EQ(s.inertia, (Matrix3() << 0, 0, 0, 0, 4, 0, 0, 0, 0).finished());
+    // The DOFs in another order read the same: (pitch, surge, heave).
+    const MatrixX q = (MatrixX(3, 3) << 6.5, -2, -1, -2, 2, 0, -1, 0, 2).finished();
+    const MassSplit t = splitMassMatrix(q, {Dof::pitch, Dof::surge, Dof::heave}, p, Vector3(7, 8, 9), "barge");
+    EXPECT_EQ(t.centreOfMass, s.centreOfMass);
+    EXPECT_EQ(t.inertia, s.inertia);
+}
+
+TEST(MassMatrixSplit, UndeterminedComponentThatEntersTheInertia) {
+    // heave, roll, pitch about p = 0: r_x and r_y from the couplings, r_z from `otherwise` (0.5), and it enters
+    // J_xx and J_yy. m = 3, r = (1, 2, 0.5), Ixx 5, Iyy 6, Ixy 0.5:
+    //   (heave, roll) = m r_y = 6, (heave, pitch) = -m r_x = -3,
+    //   J_xx = 5 + 3 (4 + 0.25) = 17.75, J_yy = 6 + 3 (1 + 0.25) = 9.75, J_xy = 0.5 - 3 * 2 = -5.5.
+    const MatrixX m = (MatrixX(3, 3) << 3, 6, -3, 6, 17.75, -5.5, -3, -5.5, 9.75).finished();
+    const MassSplit s =
+        splitMassMatrix(m, {Dof::heave, Dof::roll, Dof::pitch}, Vector3::Zero(), Vector3(9, 9, 0.5), "b");
+    EXPECT_EQ(s.centreOfMass, Vector3(1, 2, 0.5));
+    EXPECT_EQ(s.centreFound, (std::array<bool, 3>{true, true, false}));
+    EXPECT_NEAR((s.inertia - (Matrix3() << 5, 0.5, 0, 0.5, 6, 0, 0, 0, 0).finished()).norm(), 0, 1e-14);
+}
+
+TEST(MassMatrixSplit, AllSixAndTranslationsOnly) {
+    // The 6x6 of BodiesFromTheInertiaMatrixAboutTheReferencePoint: m 2, r (0.5 0 -1), I_G [[3 0 .2] [0 4 0] [.2 0 5]].
+    // clang-format off
+    const MatrixX m = (MatrixX(6, 6) <<
+        2, 0, 0,  0,  -2,  0,
+        0, 2, 0,  2,  0,   1,
+        0, 0, 2,  0,  -1,  0,
+        0, 2, 0,  5,  0,   1.2,
+        -2, 0, -1, 0, 6.5, 0,
+        0, 1, 0,  1.2, 0,  5.5).finished();
+    // clang-format on
+    const std::vector<Dof> six{Dof::surge, Dof::sway, Dof::heave, Dof::roll, Dof::pitch, Dof::yaw};
+    const MassSplit s = splitMassMatrix(m, six, Vector3(0, 0, -0.5), Vector3(9, 9, 9), "rigid");
+    EXPECT_EQ(s.centreOfMass, Vector3(0.5, 0, -1.5));
+    EXPECT_EQ(s.centreFound, (std::array<bool, 3>{true, true, true}));
+    EXPECT_NEAR((s.inertia - (Matrix3() << 3, 0, 0.2, 0, 4, 0, 0.2, 0, 5).finished()).norm(), 0, 1e-14);
+    // Surge and heave only: the mass; the centre of mass wholly `otherwise`'s, no inertia.
+    const MassSplit t = splitMassMatrix((MatrixX(2, 2) << 7, 0, 0, 7).finished(), {Dof::surge, Dof::heave},
+                                        Vector3::Zero(), Vector3(1, 2, 3), "cyl");
+    EXPECT_EQ(t.mass, 7);
+    EXPECT_EQ(t.centreOfMass, Vector3(1, 2, 3));
+    EXPECT_EQ(t.centreFound, (std::array<bool, 3>{false, false, false}));
+    EXPECT_EQ(t.inertia, Matrix3::Zero());
+    EXPECT_EQ(couplingsOf(0), "(sway, yaw) or (heave, pitch)");
+    EXPECT_EQ(couplingsOf(1), "(surge, yaw) or (heave, roll)");
+    EXPECT_EQ(couplingsOf(2), "(surge, pitch) or (sway, roll)");
+}
+
+TEST(MassMatrixSplit, ContradictionsNameTheEntries) {
+    const std::vector<Dof> shp{Dof::surge, Dof::heave, Dof::pitch};
+    const auto error = [](const MatrixX& m, const std::vector<Dof>& dofs) -> std::string {
+        try {
+            splitMassMatrix(m, dofs, Vector3::Zero(), Vector3::Zero(), "barge");
+        } catch (const std::runtime_error& e) {
+            return e.what();
+        }
+        return "no error";
+    };
+    EXPECT_EQ(error((MatrixX(3, 3) << 1000, 0, 0, 0, 1200, 0, 0, 0, 50).finished(), shp),
+              "found 1200 at (heave, heave) and 1000 at (surge, surge) of body barge, expected one mass on every "
+              "translational diagonal (a rigid body)");
+    EXPECT_EQ(error((MatrixX(3, 3) << 1000, 0, 30, 0, 1000, 0, -30, 0, 50).finished(), shp),
+              "found -30 at (pitch, surge) and 30 at (surge, pitch) of body barge, expected a symmetric matrix");
+    EXPECT_EQ(error((MatrixX(3, 3) << 1000, 5, 0, 5, 1000, 0, 0, 0, 50).finished(), shp),
+              "found 5 at (heave, surge) of body barge, expected 0 (a rigid body's translations do not couple)");
+    EXPECT_EQ(error((MatrixX(3, 3) << -4, 0, 0, 0, -4, 0, 0, 0, 50).finished(), shp),
+              "found the mass -4 at (surge, surge) of body barge, expected a positive mass");
+    // A force along x has no moment about x.
+    EXPECT_EQ(error((MatrixX(2, 2) << 10, 3, 3, 50).finished(), {Dof::surge, Dof::roll}),
+              "found 3 at (surge, roll) of body barge, expected 0 (a force along an axis has no moment about it: "
+              "a rigid body's (surge, roll) coupling is zero)");
+    // (surge, pitch) = m r_z and (sway, roll) = -m r_z: 20 and 20 give r_z = 2 and -2.
+    EXPECT_EQ(error((MatrixX(4, 4) << 10, 0, 0, 20, 0, 10, 20, 0, 0, 20, 500, 0, 20, 0, 0, 500).finished(),
+                    {Dof::surge, Dof::sway, Dof::roll, Dof::pitch}),
+              "found 20 at (sway, roll) and 20 at (surge, pitch) of body barge, expected one centre of mass: they "
+              "give the offset z = -2 m and 2 m from the reference point");
+    // J_yy = 1 < m (r_x^2 + r_z^2) = 10 * 1: the inertia about G would be negative.
+    EXPECT_EQ(error((MatrixX(3, 3) << 10, 0, -10, 0, 10, 0, -10, 0, 1).finished(), shp),
+              "found an inertia about the centre of mass with principal moments (-9 0 0) kg m^2 of body barge, "
+              "expected a positive semi-definite tensor (the rotational block is smaller than the mass's own "
+              "moment about the reference point)");
+}
+
+// The issue's case: a Capytaine dataset with surge, heave and pitch only gets its constant/bodies, with the
+// dataset's DOFs and only Iyy.
+TEST(CapytaineImport, SubsetDatasetWritesTheBodyWithWhatItDetermines) {
+    Synthetic s;  // Surge Heave Pitch, rotation_center (0 0 -0.5)
+    // m = 2, r = (0.5, ?, -1), Iyy = 4 (as in MassMatrixSplit.SurgeHeavePitchDeterminesMassXzAndIyy).
+    s.inertia = std::vector<double>{2, 0, -2, 0, 2, -1, -2, -1, 6.5};
+    const ImportResult r = importFile(write(s, "shp.nc"));
+    ASSERT_EQ(r.imported.bodies.size(), 1u);
+    const import::ImportedBody& b = r.imported.bodies[0];
+    EXPECT_EQ(b.mass, 2);
+    EXPECT_EQ(b.centreOfMass, Vector3(0.5, 0, -1.5));  // y: the reference point's
+    EXPECT_EQ(b.referencePoint, Vector3(0, 0, -0.5));
+    EXPECT_EQ(b.dofs, (std::vector<Dof>{Dof::surge, Dof::heave, Dof::pitch}));
+    EXPECT_EQ(b.inertia(1, 1), 4);
+    for (const char* line :
+         {"body shp: mass 2 kg, centreOfMass (0.5 0 -1.5) (from inertia_matrix about the reference point)",
+          "body shp: centreOfMass y not in inertia_matrix (the DOFs (surge heave pitch) have no (surge, yaw) or "
+          "(heave, roll) coupling), so taken from the reference point: the equations of these DOFs do not depend "
+          "on it",
+          "body shp: inertia { Iyy } only, the components the DOFs (surge heave pitch) use"})
+        EXPECT_NE(std::find(r.log.begin(), r.log.end(), line), r.log.end()) << line;
+    // What constant/bodies says: the components form with Iyy alone, and the dataset's DOFs.
+    const std::string text = import::bodiesText(r.imported.bodies, "test");
+    EXPECT_NE(text.find("    inertia         { Iyy 4; }\n"), std::string::npos) << text;
+    EXPECT_NE(text.find("    dofs            (surge heave pitch);\n"), std::string::npos) << text;
+    EXPECT_NE(text.find("    centreOfMass    (0.5 0 -1.5);\n"), std::string::npos) << text;
+    // Capytaine 3.x's center_of_mass fills the component the matrix does not hold.
+    CapytaineDataset ds = readCapytaineDataset(NetcdfFile(scratch("shp.nc"), "shp.nc"));
+    ds.centresOfMass = {{"", Vector3(0.5, 0.25, -1.5)}};
+    ImportOptions o;
+    o.defaultName = "shp";
+    const ImportResult c = convertCapytaineDataset(ds, o);
+    EXPECT_EQ(c.imported.bodies[0].centreOfMass, Vector3(0.5, 0.25, -1.5));
+    // Translations only: no inertia written at all.
+    Synthetic t;
+    t.dofs = {"Surge", "Heave"};
+    t.inertia = std::vector<double>{3, 0, 0, 3};
+    const ImportResult u = importFile(write(t, "sh.nc"));
+    ASSERT_EQ(u.imported.bodies.size(), 1u);
+    EXPECT_EQ(u.imported.bodies[0].mass, 3);
+    EXPECT_EQ(import::bodiesText(u.imported.bodies, "test").find("    inertia "), std::string::npos);
+}
+
+// A rotation-only dataset has no mass in its inertia_matrix: constant/bodies is not written, with a warning that
+// says why; the hydroData is.
+TEST(CapytaineImport, RotationOnlyDatasetWritesNoBodies) {
+    Synthetic s;
+    s.dofs = {"Roll", "Pitch"};
+    s.inertia = std::vector<double>{5, 0, 0, 6};
+    const ImportResult r = importFile(write(s, "rp.nc"));
+    EXPECT_TRUE(r.imported.bodies.empty());
+    EXPECT_EQ(r.imported.databases.size(), 1u);
+    const std::string line =
+        "warning: constant/bodies: not written: body rp has only rotational DOFs (roll pitch), so inertia_matrix "
+        "holds its moments of inertia about the reference point but no mass; write constant/bodies by hand (mass, "
+        "centreOfMass, inertia about it)";
+    EXPECT_NE(std::find(r.log.begin(), r.log.end(), line), r.log.end());
 }
 
 TEST(CapytaineImport, ReferencePointOptionWhereTheDatasetHasNone) {
@@ -751,6 +908,16 @@ TEST(CapytaineBadInput, ForwardSpeedAndMissingReferencePoint) {
         "the dataset's rotations and moments are about (Capytaine 2.x datasets do not store it)");
 }
 
+// A subset whose inertia_matrix contradicts itself: one message naming the variable, the entries and the body.
+TEST(CapytaineBadInput, SubsetInertiaMatrixThatIsNotARigidBody) {
+    Synthetic s;
+    s.inertia = std::vector<double>{1000, 0, -2, 0, 1200, -1, -2, -1, 6.5};
+    expectCleanFailure("two.nc", &s, "",
+                       "two.nc: inertia_matrix: found 1200 at (heave, heave) and 1000 at (surge, surge) of body two, "
+                       "expected one mass on every translational diagonal (a rigid body) ([[m I, -m S(r)], [m S(r), "
+                       "J]] about the reference point; use -hydroOnly to skip it)");
+}
+
 TEST(CapytaineBadInput, CommandLine) {
     Synthetic s;
     expectCleanFailure("ok.nc", &s, "-referencePoint '(1 2)'",
@@ -758,8 +925,16 @@ TEST(CapytaineBadInput, CommandLine) {
     expectCleanFailure("ok.nc", &s, "-bodies '(a b)'",
                        "-bodies: found -bodies for a single-body dataset (ok.nc), expected -body NAME");
     expectCleanFailure("ok.nc", &s, "-body 9lives",
-                       "-body: found the body name '9lives', expected a name of letters, digits, _ - . starting with a "
-                       "letter or _ (give -body NAME)");
+                       "-body: found the body name '9lives', expected a name that starts with a letter or '_': it is "
+                       "also a keyword of constant/bodies, where a name that starts with '9' can read as a number");
+    // The one rule for names that become paths (core/Names), quoting at most 80 characters of the name.
+    expectCleanFailure("ok.nc", &s, "-body ../x",
+                       "-body: found the body name '../x', expected letters, digits, '_', '-' and '.' (not first), at "
+                       "most 100 characters, since it names a file or folder; it starts with '.'");
+    expectCleanFailure("ok.nc", &s, "-body " + std::string(300, 'x'),
+                       "-body: found the body name '" + std::string(80, 'x') +
+                           "... (300 bytes)', expected letters, digits, '_', '-' and '.' (not first), at most 100 "
+                           "characters, since it names a file or folder; it has 300 characters");
     expectCleanFailure("ok.nc", &s, "-frobnicate",
                        "unknown option -frobnicate (capytaineToOFreq -help lists the options)");
 }

@@ -195,6 +195,19 @@ def main():
 
         d = broken()
         bad("-bodies of the wrong length", r"found 2 names in -bodies, expected 1", extra=("-bodies", "(a b)"))
+        # -bodies names follow the one rule for names that become paths (core/Names: checkPathName): never a
+        # name that leaves constant/hydroData, and the message quotes at most 80 characters of it.
+        victim = os.path.join(tmp, "victim")
+        for label, name, why in (("..", "..", r"it starts with '\.'"), ("a slash", "a/b", r"it holds '/'"),
+                                 ("an absolute path", victim, r"it holds '/'"),
+                                 ("a 300-character name", "x" * 300, r"it has 300 characters")):
+            bad(f"-bodies with {label}", r"^-bodies: found the body name '[^']{0,80}(\.\.\. \(\d+ bytes\))?', "
+                r"expected letters, digits, '_', '-' and '\.' \(not first\), at most 100 characters, since it names "
+                r"a file or folder; " + why + "$", extra=("-bodies", f"({name})"))
+        check("-bodies with an absolute path wrote nothing there", not os.path.exists(victim + ".dat")
+              and not os.path.exists(victim))
+        bad("-bodies with a name that reads as a number", r"^-bodies: found the body name '9lives', expected a name "
+            r"that starts with a letter or '_'", extra=("-bodies", "(9lives)"))
         bad("-referencePoint that is not Nemoh.cal's rotation centre",
             r"run/Nemoh\.cal:9: found the -referencePoint point \(0 0 0\) for barge, expected Nemoh\.cal's rotation centre \(0 0 -0\.5\)",
             extra=("-referencePoints", "((0 0 0))"))

@@ -5,6 +5,8 @@ Needs Capytaine (pip install capytaine; written with 3.0.0) and netCDF4; ctest d
 in git. Runs in a few seconds (coarse meshes: the point is the import, not converged hydrodynamics).
 
     python3 generate.py            # writes the files below next to this script
+    python3 generate.py barge_surge_heave_pitch       # only that one (Capytaine 2.3.1)
+    python3 generate.py barge_surge_heave_pitch_rao   # its RAO (Capytaine 3.0.0)
 
 Outputs (see README.md):
     sphere.nc, sphere.rao.csv              one body, 2 headings, rotation centre away from the centre of mass
@@ -13,6 +15,9 @@ Outputs (see README.md):
                                            sums diffraction_force + Froude_Krylov_force), netCDF-3 char strings
     twoCylinders.nc, twoCylinders.rao.csv  two bodies cyl1/cyl2 (Multibody, DOFs cyl1__Surge ...), 3 headings,
                                            with a surge spring and a heave damper between them (rao arguments)
+    bargeSurgeHeavePitch.nc                the barge with only Surge, Heave, Pitch (a DOF subset, Capytaine 2.3.1),
+    bargeSurgeHeavePitch.inertia.csv       its inertia_matrix as text (for the numpy check of constant/bodies),
+    bargeSurgeHeavePitch.rao.csv           and Capytaine 3.0.0's RAO of it
     rm3.rao.csv                            Capytaine's RAO of the WEC-Sim RM3 dataset (../../../../tutorials/
                                            oFreq/RM3capytaine/rm3_hydrodynamics.nc, Capytaine 2.3.1) with its own
                                            inertia_matrix and the 1.2e6 N s/m PTO, every 13th frequency
@@ -115,6 +120,39 @@ def two_cylinders():
               f"heave damper {DAMPER_HEAVE} N s/m between cyl1 and cyl2")
 
 
+def barge_surge_heave_pitch():
+    """The barge of barge() with only Surge, Heave and Pitch (issue 7 item 6, a DOF-subset dataset): its
+    inertia_matrix is the 3 x 3 block of the rigid-body mass matrix about the rotation centre. Made with Capytaine
+    2.3.1 (`keep_only_dofs`; 2.x datasets have no rotation_center: import with -referencePoint '(0.5 0 0)')."""
+    mesh = cpt.mesh_parallelepiped(size=(4, 2, 1), center=(0, 0, 0), resolution=(8, 4, 4))
+    body = cpt.FloatingBody(mesh=mesh, dofs=cpt.rigid_body_dofs(rotation_center=(0.5, 0, 0)),
+                            center_of_mass=(0, 0, -0.1), name="barge").immersed_part()
+    body.keep_only_dofs(["Surge", "Heave", "Pitch"])
+    body.mass = body.disp_mass(rho=RHO)
+    body.inertia_matrix = body.compute_rigid_body_inertia(rho=RHO)
+    body.hydrostatic_stiffness = body.compute_hydrostatic_stiffness(rho=RHO, g=G)
+    ds = solve(body, np.linspace(0.5, 3.0, 8), [0.0, np.pi / 6, np.pi / 2])
+    cpt.export_dataset(os.path.join(HERE, "bargeSurgeHeavePitch.nc"), ds)
+    with open(os.path.join(HERE, "bargeSurgeHeavePitch.inertia.csv"), "w") as f:
+        f.write(f"# inertia_matrix of bargeSurgeHeavePitch.nc as Capytaine {cpt.__version__} computed it "
+                "(about the rotation centre (0.5 0 0))\n")
+        f.write("influenced_dof,radiating_dof,value\n")
+        m = ds.inertia_matrix
+        for i in m.influenced_dof.values:
+            for j in m.radiating_dof.values:
+                f.write(f"{i},{j},{float(m.sel(influenced_dof=i, radiating_dof=j))!r}\n")
+
+
+def barge_surge_heave_pitch_rao():
+    """Capytaine's RAO of bargeSurgeHeavePitch.nc, computed with Capytaine 3.0.0 (like rm3.rao.csv): 2.3.1's
+    post_pro.rao solves with the radiation matrices transposed (H.transpose(..., 'radiating_dof',
+    'influenced_dof')), which 3.0 corrected; the coarse barge's added mass is not symmetric enough to hide it."""
+    from capytaine.io.xarray import merge_complex_values
+    ds = merge_complex_values(xr.open_dataset(os.path.join(HERE, "bargeSurgeHeavePitch.nc")))
+    write_rao(os.path.join(HERE, "bargeSurgeHeavePitch.rao.csv"), rao(ds),
+              "bargeSurgeHeavePitch.nc (Capytaine 2.3.1), its own inertia_matrix")
+
+
 def rm3():
     from capytaine.io.xarray import merge_complex_values
     path = os.path.join(HERE, "../../../../tutorials/oFreq/RM3capytaine/rm3_hydrodynamics.nc")
@@ -127,6 +165,10 @@ def rm3():
 
 
 if __name__ == "__main__":
-    for make in (sphere, barge, two_cylinders, rm3):
+    makers = (sphere, barge, two_cylinders, rm3, barge_surge_heave_pitch, barge_surge_heave_pitch_rao)
+    only = sys.argv[1:]  # names of makers, e.g. barge_surge_heave_pitch; none: all
+    for make in makers:
+        if only and make.__name__ not in only:
+            continue
         make()
         print("done:", make.__name__, file=sys.stderr)
