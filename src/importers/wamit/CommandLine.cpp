@@ -3,6 +3,8 @@
 #include <cctype>
 #include <cmath>
 
+#include "core/Errors.hpp"
+#include "core/Names.hpp"
 #include "importers/TextFile.hpp"
 
 namespace ofreq::wamit {
@@ -63,13 +65,6 @@ std::vector<std::string> listTokens(const std::string& text) {
     return out;
 }
 
-bool isName(const std::string& s) {
-    if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
-    for (char c : s)
-        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
-    return true;
-}
-
 }  // namespace
 
 std::vector<std::string> parseNameList(const std::string& text, const std::string& option) {
@@ -80,10 +75,13 @@ std::vector<std::string> parseNameList(const std::string& text, const std::strin
     }
     if (t.empty()) throw CommandLineError(option + ": found an empty list, expected at least one name");
     for (std::size_t i = 0; i < t.size(); ++i) {
-        if (!isName(t[i]))
-            throw CommandLineError(option + ": found '" + t[i] +
-                                   "', expected a name (letters, digits and _, "
-                                   "not starting with a digit)");
+        // The one name rule of every importer (core/Names): a body name becomes constant/hydroData/<name> and a
+        // keyword of constant/bodies.
+        try {
+            checkKeywordPathName(t[i], {"", 0, 0, option}, "body");
+        } catch (const InputError& e) {
+            throw CommandLineError(option + ": " + e.message());
+        }
         for (std::size_t j = 0; j < i; ++j)
             if (t[j] == t[i]) throw CommandLineError(option + ": found " + t[i] + " twice, expected distinct names");
     }

@@ -315,7 +315,16 @@ TEST(CommandLine, OptionsListsAndErrors) {
     EXPECT_EQ(message({"a", "-g"}), "-g: found nothing after it, expected its value");
     EXPECT_EQ(message({"a", "-bodies", "(a a)"}), "-bodies: found a twice, expected distinct names");
     EXPECT_EQ(message({"a", "-bodies", "(1x)"}),
-              "-bodies: found '1x', expected a name (letters, digits and _, not starting with a digit)");
+              "-bodies: found the body name '1x', expected a name that starts with a letter or '_': it is also a "
+              "keyword of constant/bodies, where a name that starts with '1' can read as a number");
+    // The one name rule of core/Names: a body name never leaves constant/hydroData, and is quoted short.
+    EXPECT_NE(message({"a", "-bodies", "(..)"}).find("-bodies: found the body name '..', expected letters"),
+              std::string::npos);
+    EXPECT_NE(message({"a", "-bodies", "(a/b)"}).find("it holds '/'"), std::string::npos);
+    EXPECT_NE(message({"a", "-bodies", "(/etc/passwd)"}).find("it holds '/'"), std::string::npos);
+    const std::string longName = message({"a", "-bodies", "(" + std::string(300, 'x') + ")"});
+    EXPECT_NE(longName.find("it has 300 characters"), std::string::npos);
+    EXPECT_LT(longName.size(), 400u);
     EXPECT_EQ(message({"a", "-referencePoints", "((0 0))"}),
               "-referencePoint: found ')', expected a list of points '((x y z) (x y z) ...)'");
     EXPECT_EQ(message({"a", "-bodies", "(x y)", "-referencePoints", "((0 0 0))"}),
