@@ -48,7 +48,7 @@ target_link_libraries(ofreqDictionary PUBLIC ofreqCore)
 
 add_library(ofreqModel STATIC
   src/model/Dofs.cpp src/model/Control.cpp src/model/Bodies.cpp src/model/Forces.cpp
-  src/model/CaseModel.cpp src/hydro/HydroDatabase.cpp src/hydro/Interpolation.cpp)
+  src/model/CaseModel.cpp src/hydro/HydroDatabase.cpp src/hydro/Interpolation.cpp src/hydro/Symmetry.cpp)
 target_link_libraries(ofreqModel PUBLIC ofreqDictionary)
 
 add_library(ofreqWaves STATIC src/waves/Spectrum.cpp src/waves/SeaState.cpp)

@@ -92,7 +92,7 @@ void GlobalAssembler::assembleOrders(double omega, FrequencySystem& ws, bool act
         }
         if (body.hydro < 0) continue;
         const auto h = static_cast<std::size_t>(body.hydro);
-        static const std::vector<Bracket> noDirections;
+        static const std::vector<HeadingSource> noDirections;
         hydroMatrices(model_.hydro[h], body.hydroIndex, omega, active ? directionBrackets_[h] : noDirections, ws.hydro);
         ws.reactive[0].block(oi, oi, ni, ni) += ws.hydro.stiffness;
         ws.reactive[1].block(oi, oi, ni, ni) += ws.hydro.damping;

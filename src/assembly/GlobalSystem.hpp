@@ -65,7 +65,7 @@ private:
     GlobalLayout layout_;
     std::vector<MatrixX> constant_;                       // [v], global
     std::vector<MatrixX> constantMagnitude_;              // [v], global: sum of |K_v| over the constant terms
-    std::vector<std::vector<Bracket>> directionBrackets_; // per database
+    std::vector<std::vector<HeadingSource>> directionBrackets_;  // per database
 };
 
 // Eq. 6.1: [F_React] = sum_v [F_React]_v (i omega)^v.

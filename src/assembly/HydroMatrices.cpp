@@ -52,15 +52,19 @@ void radiation(const std::vector<MatrixX>& addedMass, const std::vector<MatrixX>
 
 }  // namespace
 
-std::vector<Bracket> directionBrackets(const HydroDatabase& db, const std::vector<double>& directions) {
-    std::vector<Bracket> out;
+std::vector<HeadingSource> directionBrackets(const HydroDatabase& db, const std::vector<double>& directions) {
+    std::vector<HeadingSource> out;
     out.reserve(directions.size());
-    for (double beta : directions) out.push_back(*bracket(db.directions, beta));  // range checked on reading
+    for (double beta : directions) {
+        const std::optional<HeadingSource> s = headingSource(db.directions, db.symmetry, beta);
+        if (!s) throw std::logic_error("hydro database " + db.name + " evaluated outside its directions");
+        out.push_back(*s);  // range checked on reading (CaseModel)
+    }
     return out;
 }
 
 void hydroMatrices(const HydroDatabase& db, const std::vector<Eigen::Index>& index, double omega,
-                   const std::vector<Bracket>& directions, HydroMatrices& out) {
+                   const std::vector<HeadingSource>& directions, HydroMatrices& out) {
     const RadiationBracket r = radiationBracket(db, db.addedMassZero, omega);
     blend(db.hydrostaticStiffness, db.hydrostaticStiffness, 0.0, index, index, out.stiffness);
     radiation(db.addedMass, db.damping, db.addedMassZero, r, index, index, out.addedMass, out.damping);
@@ -71,7 +75,7 @@ void hydroMatrices(const HydroDatabase& db, const std::vector<Eigen::Index>& ind
     out.excitation.resize(n, static_cast<Eigen::Index>(directions.size()));
     const auto fl = static_cast<Eigen::Index>(f.lower), fu = static_cast<Eigen::Index>(f.upper);
     for (std::size_t j = 0; j < directions.size(); ++j) {
-        const Bracket& d = directions[j];
+        const Bracket& d = directions[j].bracket;
         const MatrixXc& lo = db.excitation[d.lower];
         const MatrixXc& hi = db.excitation[d.upper];
         for (Eigen::Index i = 0; i < n; ++i) {
@@ -81,6 +85,12 @@ void hydroMatrices(const HydroDatabase& db, const std::vector<Eigen::Index>& ind
             out.excitation(i, static_cast<Eigen::Index>(j)) = (1.0 - d.weight) * atLo + d.weight * atHi;
         }
     }
+    // A heading served by its mirror in y = 0: X_i(beta) = p_i X_i(-beta + 360 k) (docs/hydro-data.md).
+    for (std::size_t j = 0; j < directions.size(); ++j)
+        if (directions[j].mirrored)
+            for (Eigen::Index i = 0; i < n; ++i)
+                out.excitation(i, static_cast<Eigen::Index>(j)) *=
+                    xzParity(db.dofs[static_cast<std::size_t>(index[static_cast<std::size_t>(i)])]);
 }
 
 void hydroCross(const HydroDatabase& owner, const HydroCrossBlock& block, const std::vector<Eigen::Index>& rows,

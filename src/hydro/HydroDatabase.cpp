@@ -1,6 +1,7 @@
 #include "hydro/HydroDatabase.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <tuple>
 
 #include "dictionary/ValueReader.hpp"
@@ -44,12 +45,32 @@ std::vector<MatrixX> readMatrixSeries(const dict::Entry& e, std::size_t count, E
     return out;
 }
 
+// `symmetry none;` or `symmetry xz;`. The mirror is the global plane y = 0, because the excitation's phase is
+// relative to the global origin and its moments are about the reference point: both must lie on the plane.
+HydroSymmetry readSymmetry(const dict::Entry& e, HydroDatabase& db) {
+    dict::ValueReader r(e);
+    const dict::Token& t = r.peek();
+    const std::optional<HydroSymmetry> s = parseSymmetry(r.word(symmetryValues));
+    if (!s) r.failFound(t, symmetryValues);
+    r.finish();
+    db.symmetryAt = e.location();
+    if (*s == HydroSymmetry::xz && !onMirrorPlane(db.referencePoint)) {
+        char buf[40];
+        std::snprintf(buf, sizeof buf, "%.10g", db.referencePoint.y());
+        throw InputError(e.location(), std::string("symmetry xz mirrors in the global plane y = 0; referencePoint "
+                                                   "(line ") +
+                                           std::to_string(db.referencePointAt.firstLine) + ") has y = " + buf +
+                                           ", expected y = 0 (or symmetry none)");
+    }
+    return *s;
+}
+
 }  // namespace
 
 HydroDatabase readHydroDatabase(const dict::Dictionary& d, const std::string& name) {
     d.checkClass("hydroData");
     d.allowOnly({"metadata", "dofs", "referencePoint", "frequencies", "directions", "hydrostaticStiffness", "addedMass",
-                 "addedMassZero", "addedMassInfinite", "damping", "excitation", "crossBody"});
+                 "addedMassZero", "addedMassInfinite", "damping", "excitation", "crossBody", "symmetry"});
     HydroDatabase db;
     db.name = name;
     db.file = d.location().file;
@@ -68,6 +89,7 @@ HydroDatabase readHydroDatabase(const dict::Dictionary& d, const std::string& na
 
     db.referencePoint = dict::readVector3(d.lookup("referencePoint"));
     db.referencePointAt = d.lookup("referencePoint").location();
+    if (const dict::Entry* s = d.find("symmetry")) db.symmetry = readSymmetry(*s, db);
     db.frequencies = readIncreasing(d.lookup("frequencies"), "frequencies (rad/s)");
     db.frequenciesAt = d.lookup("frequencies").location();
     for (double w : db.frequencies)

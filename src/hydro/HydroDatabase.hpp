@@ -5,6 +5,7 @@
 
 #include "core/Types.hpp"
 #include "dictionary/Dictionary.hpp"
+#include "hydro/Symmetry.hpp"
 #include "model/Dofs.hpp"
 
 namespace ofreq {
@@ -33,12 +34,14 @@ struct HydroDatabase {
     MatrixX addedMassZero;                 // N x N, A(0), or empty: extends the added mass down to omega = 0
     MatrixX addedMassInfinite;             // N x N, A(infinity), or empty: kept, not interpolated towards
     std::vector<MatrixXc> excitation;      // Nd x (N x Nf): N/m, N m/m, per unit wave amplitude
+    HydroSymmetry symmetry = HydroSymmetry::none;  // `symmetry xz;`: headings past the directions by mirroring
     std::vector<HydroCrossBlock> crossBody;
     std::vector<std::string> metadata;     // "key value" lines of the optional metadata dictionary
-    SourceLocation frequenciesAt, directionsAt, referencePointAt;
+    SourceLocation frequenciesAt, directionsAt, referencePointAt, symmetryAt;
 };
 
-// Reads and checks one database: shapes, finiteness, strictly increasing grids, known DOF names.
+// Reads and checks one database: shapes, finiteness, strictly increasing grids, known DOF names, a symmetry
+// about y = 0 only for a reference point on it.
 HydroDatabase readHydroDatabase(const dict::Dictionary& d, const std::string& name);
 
 // The shape of every cross-body block is checked once all databases are read (it needs the other's N).

@@ -5,6 +5,8 @@
 #include <utility>
 
 #include "assembly/MomentumMatrix.hpp"
+#include "core/Errors.hpp"
+#include "core/Text.hpp"
 #include "writers/NumberFormat.hpp"
 
 namespace ofreq::import {
@@ -117,7 +119,10 @@ std::string hydroDataText(const HydroDatabase& db) {
         if (k) s += ' ';
         num(s, db.directions[k]);
     }
-    s += ");\n\nhydrostaticStiffness ";
+    s += ");\n";
+    if (db.symmetry != HydroSymmetry::none)
+        s += "symmetry        " + std::string(symmetryName(db.symmetry)) + ";  // requested with -symmetry\n";
+    s += "\nhydrostaticStiffness ";
     matrixText(s, db.hydrostaticStiffness, "");
     s += ";\n\n";
     series(s, "addedMass", db.addedMass, "");
@@ -227,6 +232,40 @@ std::string controlDictLogLine(const std::vector<std::string>& written) {
         if (f == controlDictFile)
             return "wrote a starter system/controlDict: frequencies database; directions database; outputs (motion);";
     return "kept the existing system/controlDict (an importer never overwrites it)";
+}
+
+HydroSymmetry parseSymmetryOption(const std::string& value) {
+    if (const std::optional<HydroSymmetry> s = parseSymmetry(value)) return *s;
+    throw InputError({"", 0, 0, "-symmetry"}, "found '" + quoteInput(value) + "', expected " + symmetryValues +
+                                                  " (the mirror plane of the hull)");
+}
+
+std::vector<std::string> declareSymmetry(ImportedCase& c, HydroSymmetry symmetry) {
+    std::vector<std::string> log;
+    if (symmetry == HydroSymmetry::none) return log;
+    for (HydroDatabase& db : c.databases) {
+        if (!onMirrorPlane(db.referencePoint))
+            throw InputError({"", 0, 0, "-symmetry"},
+                             "symmetry xz mirrors in the global plane y = 0; the reference point of " + db.name +
+                                 " has y = " + formatNumber(db.referencePoint.y(), 10) +
+                                 ", expected y = 0 (leave out -symmetry)");
+        db.symmetry = symmetry;
+    }
+    for (const HydroDatabase& db : c.databases) {
+        std::vector<const HydroDatabase*> others;
+        for (const HydroCrossBlock& b : db.crossBody) {
+            others.push_back(nullptr);
+            for (const HydroDatabase& o : c.databases)
+                if (o.name == b.otherName && !b.addedMass.empty() &&
+                    o.dofs.size() == static_cast<std::size_t>(b.addedMass.front().cols()))
+                    others.back() = &o;
+        }
+        log.push_back("symmetry " + std::string(symmetryName(symmetry)) +
+                      " (-symmetry): written into constant/hydroData/" + db.name +
+                      "; oFreq serves the headings past its directions by mirroring in y = 0");
+        if (const std::optional<std::string> w = symmetryWarning(db, others)) log.push_back("warning: " + *w);
+    }
+    return log;
 }
 
 std::vector<std::string> writeImportedCase(const fs::path& caseDir, const ImportedCase& c, const std::string& header,

@@ -53,6 +53,14 @@ std::string starterControlDictText(const std::string& header);
 // The log line for the controlDict of an import, given writeImportedCase's list: written, or kept as it was.
 std::string controlDictLogLine(const std::vector<std::string>& written);
 
+// `-symmetry VALUE`, the option of every importer (docs/hydro-data.md): `xz` or `none`, else an InputError naming
+// the option, what was found and the allowed values.
+HydroSymmetry parseSymmetryOption(const std::string& value);
+// Declares `symmetry` in every database of the import (only on request, never guessed): each reference point must
+// lie on the mirror plane y = 0 (an InputError naming the option and the body otherwise). Returns the log lines:
+// what was declared, and the warning of symmetryWarning when the data contradict it.
+std::vector<std::string> declareSymmetry(ImportedCase& c, HydroSymmetry symmetry);
+
 // Writes everything into the case as one transaction (core/CaseTransaction.hpp: all or nothing, under the case's
 // lock, completing or removing what a dead writer left, which `log` reports; by default on standard output).
 // Returns the files written, relative to the case. system/controlDict is written (the starter) only when the case

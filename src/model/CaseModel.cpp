@@ -14,6 +14,7 @@
 #include "dictionary/Parser.hpp"
 #include "dictionary/ValueReader.hpp"
 #include "hydro/Interpolation.hpp"
+#include "hydro/Symmetry.hpp"
 #include "model/Bodies.hpp"
 #include "model/Forces.hpp"
 
@@ -55,7 +56,8 @@ void checkRange(const std::vector<double>& grid, const std::vector<double>& valu
 }
 
 // The hydroData of one body: its DOFs, reference point and range checked against the body and the run.
-void attachHydro(Body& body, const HydroDatabase& db, const dict::Entry& hydroEntry, const Control& control) {
+void attachHydro(Body& body, const HydroDatabase& db, const dict::Entry& hydroEntry, const Control& control,
+                 std::vector<std::string>& notes) {
     for (Dof d : body.dofs) {
         const int k = findDof(db.dofs, d);
         if (k < 0)
@@ -74,7 +76,21 @@ void attachHydro(Body& body, const HydroDatabase& db, const dict::Entry& hydroEn
                              fmt(body.referencePoint.y()) + " " + fmt(body.referencePoint.z()) + ") of body " +
                              body.name + ", expected the same point (oFreq does not move databases)");
     checkRange(db.frequencies, control.frequencies, db.frequenciesAt, body.name, "frequency", "rad/s");
-    checkRange(db.directions, control.directions, db.directionsAt, body.name, "direction", "degrees");
+    // Directions: the database's own or, with `symmetry xz`, their mirrors in y = 0 (hydro/Symmetry.hpp).
+    for (double beta : control.directions)
+        if (!headingSource(db.directions, db.symmetry, beta))
+            throw InputError(db.directionsAt, "found the run's direction " + fmt(beta) +
+                                                  " degrees outside the hydrodynamic database of body " + body.name +
+                                                  ", expected a direction in " +
+                                                  headingCoverage(db.directions, db.symmetry));
+    std::string mirrored;  // never silent: the log lists the headings that the symmetry serves
+    for (double beta : control.directions)
+        if (headingSource(db.directions, db.symmetry, beta)->mirrored)
+            mirrored +=
+                (mirrored.empty() ? "" : ", ") + fmt(beta) + " from " + fmt(*mirroredHeading(db.directions, beta));
+    if (!mirrored.empty())
+        notes.push_back("body " + body.name + ": directions by the symmetry xz of " + db.file +
+                        " (mirrored in y = 0: sway, roll and yaw excitation reversed): " + mirrored + " degrees");
 }
 
 bool missing(const fs::path& p) {
@@ -200,7 +216,8 @@ CaseModel readCase(const fs::path& caseDir) {
             hydroAt[bi - 1] = he;
             m.notes.push_back("read " + rel + ": " + std::to_string(m.hydro.back().dofs.size()) + " DOFs, " +
                               std::to_string(m.hydro.back().frequencies.size()) + " frequencies, " +
-                              std::to_string(m.hydro.back().directions.size()) + " directions");
+                              std::to_string(m.hydro.back().directions.size()) + " directions, symmetry " +
+                              std::string(symmetryName(m.hydro.back().symmetry)));
             for (const std::string& line : m.hydro.back().metadata) m.notes.push_back("  " + hname + " metadata: " + line);
         }
     }
@@ -208,7 +225,9 @@ CaseModel readCase(const fs::path& caseDir) {
     m.notes.push_back("read system/controlDict: " + std::to_string(m.control.frequencies.size()) + " frequencies, " +
                       std::to_string(m.control.directions.size()) + " directions");
     for (std::size_t i = 0; i < m.bodies.size(); ++i)
-        if (hydroAt[i]) attachHydro(m.bodies[i], m.hydro[static_cast<std::size_t>(m.bodies[i].hydro)], *hydroAt[i], m.control);
+        if (hydroAt[i])
+            attachHydro(m.bodies[i], m.hydro[static_cast<std::size_t>(m.bodies[i].hydro)], *hydroAt[i], m.control,
+                        m.notes);
 
     // User forces (seed section 2), resolved against each body that lists them.
     std::unique_ptr<dict::Dictionary> forcesDict;
@@ -294,6 +313,7 @@ CaseModel readCase(const fs::path& caseDir) {
     for (std::size_t i = 0; i < m.bodies.size(); ++i) {
         if (m.bodies[i].hydro < 0) continue;
         const HydroDatabase& db = m.hydro[static_cast<std::size_t>(m.bodies[i].hydro)];
+        std::vector<const HydroDatabase*> others(db.crossBody.size(), nullptr);  // for the symmetry check
         for (std::size_t c = 0; c < db.crossBody.size(); ++c) {
             const HydroCrossBlock& block = db.crossBody[c];
             const auto other = bodyOfDatabase.find(block.otherName);
@@ -307,7 +327,9 @@ CaseModel readCase(const fs::path& caseDir) {
                 throw InputError(block.where, "found a crossBody block towards the database itself, expected another body's database");
             checkCrossBlockShapes(db, m.hydro[static_cast<std::size_t>(m.bodies[j].hydro)], block);
             m.hydroLinks.push_back({i, j, c});
+            others[c] = &m.hydro[static_cast<std::size_t>(m.bodies[j].hydro)];
         }
+        if (const std::optional<std::string> w = symmetryWarning(db, others)) m.warnings.push_back(*w);
     }
 
     for (const Body& b : m.bodies) {

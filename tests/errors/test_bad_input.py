@@ -1161,6 +1161,33 @@ def _():
     return f, Expect(Loc(HYDRO_F, line_of(t, "(0.1 1 0.5 2)"), "frequencies", index=(2,)), found=[word("0.5")])
 
 
+@variant("bad value: hydroData symmetry yz (only none or xz)")
+def _():
+    f = base()
+    t = HYDRO.replace("referencePoint  (0 0 0);\n", "referencePoint  (0 0 0);\nsymmetry        yz;\n")
+    f[HYDRO_F] = t
+    return f, Expect(Loc(HYDRO_F, line_of(t, "symmetry        yz;"), "symmetry", index=()), found=[word("yz")],
+                     mentions=[word("none"), word("xz")])
+
+
+@variant("bad value: hydroData symmetry 3")
+def _():
+    f = base()
+    t = HYDRO.replace("referencePoint  (0 0 0);\n", "referencePoint  (0 0 0);\nsymmetry        3;\n")
+    f[HYDRO_F] = t
+    return f, Expect(Loc(HYDRO_F, line_of(t, "symmetry        3;"), "symmetry", index=()), found=[word("3")],
+                     mentions=[word("xz")])
+
+
+@variant("non-physical: hydroData symmetry xz with referencePoint off y = 0")
+def _():
+    f = base()
+    t = HYDRO.replace("referencePoint  (0 0 0);\n", "referencePoint  (0 5 0);\nsymmetry        xz;\n")
+    f[HYDRO_F] = t
+    return f, Expect(Loc(HYDRO_F, line_of(t, "symmetry        xz;"), "symmetry", index=()),
+                     found=[word("5")], mentions=["y = 0", "referencePoint"])
+
+
 # ---- ranges -------------------------------------------------------------------------------------------------
 
 @variant("tabulated force evaluated outside its table (pump from 0.3, run at 0.2)")

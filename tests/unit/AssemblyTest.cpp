@@ -338,7 +338,7 @@ TEST(AssemblyHydro, MatricesAreInterpolatedInFrequencyAndDirectionAndPickedByDof
     const std::vector<Dof> body{Dof::heave, Dof::pitch};  // a subset, in another order than the database's
     const std::vector<Eigen::Index> index = indexIn(db.dofs, body);
     const std::vector<double> directions{30, 90, 0, 67.5};
-    const std::vector<Bracket> dirs = directionBrackets(db, directions);
+    const std::vector<HeadingSource> dirs = directionBrackets(db, directions);
     for (double omega : {0.5, 0.625, 1.0, 1.5}) {
         HydroMatrices h;
         hydroMatrices(db, index, omega, dirs, h);
@@ -380,7 +380,7 @@ TEST(AssemblyHydro, InterpolationIsPiecewiseLinearNotAGlobalFit) {
         return Complex(w == 2.0 ? 4.0 : 0.0, beta == 90 ? -8 : 0);
     };
     const HydroDatabase db = makeDb("tent", dofs, {1, 2, 3}, {0, 90, 180}, zero, zero, tent, exc);
-    const std::vector<Bracket> dirs = directionBrackets(db, {45, 135, 90});
+    const std::vector<HeadingSource> dirs = directionBrackets(db, {45, 135, 90});
     for (auto [omega, want] : std::vector<std::pair<double, double>>{{1.5, 5}, {2.5, 5}, {2, 10}, {1, 0}, {3, 0}}) {
         HydroMatrices h;
         hydroMatrices(db, {0}, omega, dirs, h);

@@ -10,6 +10,7 @@
 #include "dictionary/Parser.hpp"
 #include "hydro/HydroDatabase.hpp"
 #include "hydro/Interpolation.hpp"
+#include "hydro/Symmetry.hpp"
 
 using namespace ofreq;
 using testsupport::thrown;
@@ -321,4 +322,234 @@ TEST(HydroInterpolation, BelowTheLowestFrequencyAddedMassIsLinearFromAZeroAndDam
     }
     hydroMatrices(db, index, 0.75, {}, h);  // inside the grid: unchanged
     EXPECT_NEAR((h.addedMass - 0.5 * (db.addedMass[0] + db.addedMass[1])).cwiseAbs().maxCoeff(), 0, 1e-15);
+}
+
+// ------------------------------------------------------------------------------------------------ symmetry xz
+
+TEST(HydroSymmetry, ReflectionInYEqualsZeroReversesSwayRollAndYaw) {
+    // y -> -y reverses a vector's y component; a rotation (a pseudovector) keeps its y component and reverses x, z.
+    const int expected[6] = {+1, -1, +1, -1, +1, -1};
+    for (int i = 0; i < 6; ++i) EXPECT_EQ(xzParity(static_cast<Dof>(i)), expected[i]) << dofNames[i];
+    EXPECT_EQ(parseSymmetry("xz"), HydroSymmetry::xz);
+    EXPECT_EQ(parseSymmetry("none"), HydroSymmetry::none);
+    EXPECT_FALSE(parseSymmetry("yz").has_value());
+    EXPECT_FALSE(parseSymmetry("XZ").has_value());
+    EXPECT_EQ(symmetryName(HydroSymmetry::xz), "xz");
+}
+
+TEST(HydroSymmetry, TheMirrorOfBetaIsMinusBetaPlusWholeTurns) {
+    const std::vector<double> half{0, 30, 60, 90, 120, 150, 180};
+    auto mirror = [&](const std::vector<double>& grid, double beta) {
+        const std::optional<double> m = mirroredHeading(grid, beta);
+        EXPECT_TRUE(m.has_value()) << beta;
+        return m.value_or(-999);
+    };
+    EXPECT_DOUBLE_EQ(mirror(half, 270), 90);
+    EXPECT_DOUBLE_EQ(mirror(half, -30), 30);
+    EXPECT_DOUBLE_EQ(mirror(half, 540), 180);  // -540 + 720
+    EXPECT_DOUBLE_EQ(mirror(half, 190), 170);  // between database directions: interpolated there
+    EXPECT_DOUBLE_EQ(mirror(half, 330), 30);
+    EXPECT_DOUBLE_EQ(mirror(half, -180), 180);
+    // Only the mirror is wrapped: 765 (45 + 720) has the mirror -45 + 360 k, never in [0, 180].
+    EXPECT_FALSE(mirroredHeading(half, 765).has_value());
+    EXPECT_NEAR(mirror(half, 360 + 1e-8), 0, 1e-7);  // within the 1e-9 * 180 tolerance below the first direction
+    // A database for -90..90 is its own mirror image: 180 is out of reach (that would need yz), 270 is -90's mirror.
+    const std::vector<double> centred{-90, -45, 0, 45, 90};
+    EXPECT_FALSE(mirroredHeading(centred, 180).has_value());
+    EXPECT_FALSE(mirroredHeading(centred, -135).has_value());
+    EXPECT_DOUBLE_EQ(mirror(centred, 270), 90);
+    // 0..90 covers 270..360 by its mirror, not 180..270.
+    const std::vector<double> quarter{0, 45, 90};
+    EXPECT_DOUBLE_EQ(mirror(quarter, 300), 60);
+    EXPECT_FALSE(mirroredHeading(quarter, 200).has_value());
+    EXPECT_FALSE(mirroredHeading(quarter, std::nan("")).has_value());
+    EXPECT_FALSE(mirroredHeading(quarter, std::numeric_limits<double>::infinity()).has_value());
+    EXPECT_NO_THROW(mirroredHeading(quarter, 1e300));  // an exact remainder: no overflow, no crash
+}
+
+TEST(HydroSymmetry, HeadingSourceIsTheDatabaseDirectionFirstAndTheMirrorOnlyWithSymmetry) {
+    const std::vector<double> half{0, 30, 60, 90, 120, 150, 180};
+    EXPECT_FALSE(headingSource(half, HydroSymmetry::none, 270).has_value());  // as without the keyword
+    const std::optional<HeadingSource> direct = headingSource(half, HydroSymmetry::xz, 90);
+    ASSERT_TRUE(direct.has_value());
+    EXPECT_FALSE(direct->mirrored);
+    EXPECT_EQ(direct->bracket.lower, 3u);
+    EXPECT_EQ(direct->bracket.weight, 0.0);
+    const std::optional<HeadingSource> m = headingSource(half, HydroSymmetry::xz, 200);  // -> 160
+    ASSERT_TRUE(m.has_value());
+    EXPECT_TRUE(m->mirrored);
+    EXPECT_EQ(m->bracket.lower, 5u);
+    EXPECT_EQ(m->bracket.upper, 6u);
+    EXPECT_NEAR(m->bracket.weight, 1.0 / 3.0, 1e-15);
+    // A heading in range is never mirrored, even when its mirror is also in range.
+    const std::optional<HeadingSource> both = headingSource({-90, 0, 90}, HydroSymmetry::xz, 45);
+    ASSERT_TRUE(both.has_value());
+    EXPECT_FALSE(both->mirrored);
+    EXPECT_NEAR(both->bracket.weight, 0.5, 1e-15);
+}
+
+TEST(HydroSymmetry, CoverageSaysWhatTheMirrorWouldAdd) {
+    EXPECT_EQ(headingCoverage({0, 90, 180}, HydroSymmetry::xz),
+              "its range [0, 180] degrees or, by its symmetry xz, the mirrored range [180, 360] degrees (+ 360 k)");
+    EXPECT_CONTAINS(headingCoverage({0, 90, 180}, HydroSymmetry::none),
+                    "its range [0, 180] degrees (a database of a hull symmetric about the xz plane may declare "
+                    "`symmetry xz;` to cover also [180, 360] degrees (+ 360 k)");
+    EXPECT_CONTAINS(headingCoverage({-90, 90}, HydroSymmetry::xz), "the mirrored range [-90, 90] degrees");
+    EXPECT_CONTAINS(headingCoverage({0, 45}, HydroSymmetry::xz), "the mirrored range [315, 360] degrees");
+}
+
+TEST(HydroDatabaseReader, SymmetryKeyword) {
+    EXPECT_EQ(readDb(dbBody).symmetry, HydroSymmetry::none);  // the default
+    const std::string onPlane = replaced(dbBody, "referencePoint  (1 2 -3);", "referencePoint  (1 0 -3);");
+    EXPECT_EQ(readDb(onPlane + "symmetry xz;\n").symmetry, HydroSymmetry::xz);
+    EXPECT_EQ(readDb(std::string(dbBody) + "symmetry none;\n").symmetry, HydroSymmetry::none);
+    struct Bad {
+        std::string text, message;
+    };
+    const std::vector<Bad> cases{
+        {onPlane + "symmetry yz;\n", "found 'yz', expected none or xz"},
+        {onPlane + "symmetry 3;\n", "found 3, expected none or xz"},
+        {onPlane + "symmetry (xz);\n", "expected none or xz"},
+        {onPlane + "symmetry xz yz;\n", "yz"},
+        {onPlane + "symmetry ;\n", "expected none or xz"},
+        // referencePoint (1 2 -3) is on line 4; symmetry after the 12 lines of the header and dbBody.
+        {std::string(dbBody) + "symmetry xz;\n",
+         "symmetry xz mirrors in the global plane y = 0; referencePoint (line 4) has y = 2, expected y = 0"},
+    };
+    for (const Bad& b : cases) {
+        const InputError e = thrown<InputError>([&] { readDb(b.text); });
+        EXPECT_EQ(e.where().file, "constant/hydroData/buoy") << b.text;
+        EXPECT_EQ(e.where().path, "hydroData/buoy/symmetry") << b.text;
+        EXPECT_EQ(e.where().firstLine, 13) << b.text;
+        EXPECT_CONTAINS(e.what(), b.message);
+    }
+    // Within the reference-point tolerance of the plane (1e-9 of |p|): accepted.
+    const std::string nearly = replaced(dbBody, "referencePoint  (1 2 -3);", "referencePoint  (1 1e-12 -3);");
+    EXPECT_EQ(readDb(nearly + "symmetry xz;\n").symmetry, HydroSymmetry::xz);
+}
+
+namespace {
+
+// All six DOFs, frequencies 1 and 2, directions 0 60 120 180. Symmetric about y = 0: no coupling between DOFs of
+// opposite parity, no sway, roll or yaw excitation at 0 and 180. X_i(beta, omega) = (10 (i + 1) + omega,
+// beta / 60 + i) for the even DOFs, (i + 1) sin(beta) (1, omega) for the odd ones (zero at 0 and 180).
+HydroDatabase symmetricDb() {
+    const double pi = std::acos(-1.0);
+    HydroDatabase db;
+    db.name = "hull";
+    db.file = "constant/hydroData/hull";
+    db.dofs = {Dof::surge, Dof::sway, Dof::heave, Dof::roll, Dof::pitch, Dof::yaw};
+    db.frequencies = {1, 2};
+    db.directions = {0, 60, 120, 180};
+    db.symmetry = HydroSymmetry::xz;
+    auto symmetric = [&](double scale) {
+        MatrixX m = MatrixX::Zero(6, 6);
+        for (int i = 0; i < 6; ++i)
+            for (int j = 0; j < 6; ++j)
+                if (xzParity(db.dofs[i]) == xzParity(db.dofs[j])) m(i, j) = scale * (i == j ? 100 + i : 1 + i + j);
+        return m;
+    };
+    db.hydrostaticStiffness = symmetric(3);
+    db.addedMass = {symmetric(1), symmetric(2)};
+    db.damping = {symmetric(0.5), symmetric(0.25)};
+    for (double beta : db.directions) {
+        MatrixXc x(6, 2);
+        for (int i = 0; i < 6; ++i)
+            for (int k = 0; k < 2; ++k) {
+                const double w = db.frequencies[static_cast<std::size_t>(k)];
+                x(i, k) = xzParity(db.dofs[i]) > 0 ? Complex(10 * (i + 1) + w, beta / 60 + i)
+                                                   : (i + 1) * std::sin(beta * pi / 180) * Complex(1, w);
+            }
+        db.excitation.push_back(x);
+    }
+    return db;
+}
+
+}  // namespace
+
+TEST(HydroSymmetry, MirroredHeadingsTakeTheMirrorsExcitationWithTheParities) {
+    const HydroDatabase db = symmetricDb();
+    const std::vector<Eigen::Index> index{5, 0, 3, 2};  // yaw surge roll heave: a subset in another order
+    const std::vector<double> run{300, 200, 60, 180};   // from 60 (mirrored), 160 (mirrored), 60, 180 (direct)
+    const std::vector<HeadingSource> dirs = directionBrackets(db, run);
+    HydroMatrices h;
+    hydroMatrices(db, index, 1.5, dirs, h);
+    auto at = [&](int dbRow, double beta, double omega) {  // the database's excitation, linear in beta and omega
+        const HydroDatabase& d = db;
+        const Bracket b = *bracket(d.directions, beta);
+        const Bracket f = *bracket(d.frequencies, omega);
+        auto x = [&](std::size_t j) {
+            return (1 - f.weight) * d.excitation[j](dbRow, f.lower) + f.weight * d.excitation[j](dbRow, f.upper);
+        };
+        return (1 - b.weight) * x(b.lower) + b.weight * x(b.upper);
+    };
+    const double mirrorOf[4] = {60, 160, 60, 180};
+    for (std::size_t j = 0; j < run.size(); ++j)
+        for (std::size_t i = 0; i < index.size(); ++i) {
+            const int row = static_cast<int>(index[i]);
+            const double sign = run[j] > 180 ? xzParity(db.dofs[static_cast<std::size_t>(row)]) : 1;
+            const Complex want = sign * at(row, mirrorOf[j], 1.5);
+            EXPECT_NEAR(std::abs(h.excitation(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) - want), 0,
+                        1e-13)
+                << "heading " << run[j] << " dof " << dofName(db.dofs[static_cast<std::size_t>(row)]);
+        }
+    // By hand: yaw (row 5) at 300 degrees, 1.5 rad/s: -(6 sin 60)(1, 1.5) = (-5.196..., -7.794...).
+    EXPECT_NEAR(h.excitation(0, 0).real(), -6 * std::sqrt(3.0) / 2, 1e-12);
+    EXPECT_NEAR(h.excitation(0, 0).imag(), -9 * std::sqrt(3.0) / 2, 1e-12);
+    // Surge (row 0, even) at 300: (11.5, 1) unchanged from 60.
+    EXPECT_NEAR(h.excitation(1, 0).real(), 11.5, 1e-12);
+    EXPECT_NEAR(h.excitation(1, 0).imag(), 1, 1e-12);
+    // Without the symmetry, the same run is a logic error (the range check on reading refuses it first).
+    HydroDatabase plain = db;
+    plain.symmetry = HydroSymmetry::none;
+    EXPECT_THROW(directionBrackets(plain, run), std::logic_error);
+}
+
+TEST(HydroSymmetry, OneWarningNamesTheWorstContradiction) {
+    HydroDatabase db = symmetricDb();
+    EXPECT_FALSE(symmetryWarning(db, {}).has_value());
+    db.addedMass[1](1, 2) = 0.5;   // sway-heave at 2 rad/s: 0.5 / sqrt(202 * 204) = 2.46e-3
+    db.addedMass[0](2, 1) = 0.15;  // heave-sway at 1 rad/s: 0.15 / sqrt(101 * 102) = 1.48e-3
+    db.damping[0](0, 3) = 0.001;   // surge-roll at 1 rad/s: 0.001 / sqrt(50 * 51.5) = 2e-5, below 1e-3
+    std::optional<std::string> w = symmetryWarning(db, {});
+    ASSERT_TRUE(w.has_value());
+    EXPECT_CONTAINS(*w,
+                    "constant/hydroData/hull: declares symmetry xz, but its data are not symmetric about y = 0: "
+                    "addedMass(sway, heave) = 0.5 at 2 rad/s, 2.46e-03 of the geometric mean");
+    EXPECT_CONTAINS(*w, "(the worst of 2 such entries)");
+    // Symmetric data except odd excitation at heading 0, 1 rad/s: roll 0.1 against the largest even-parity
+    // excitation there, pitch's |(51, 4)| = 51.16: 1.95e-3.
+    db = symmetricDb();
+    db.excitation[0](3, 0) = Complex(0.1, 0);
+    w = symmetryWarning(db, {});
+    ASSERT_TRUE(w.has_value());
+    EXPECT_CONTAINS(*w,
+                    "the roll excitation at heading 0 degrees at 1 rad/s is 0.1, 1.95e-03 of the largest surge, "
+                    "heave or pitch excitation there");
+    db.symmetry = HydroSymmetry::none;  // nothing declared, nothing to contradict
+    EXPECT_FALSE(symmetryWarning(db, {}).has_value());
+    // A sway-yaw-only stiffness whose diagonal vanishes (as a free-floating hull's does): held to round-off.
+    db = symmetricDb();
+    db.hydrostaticStiffness.setZero();
+    db.hydrostaticStiffness(2, 2) = 1e4;
+    db.hydrostaticStiffness(1, 2) = 1e-12;  // noise: below 1e-9 of the largest entry
+    EXPECT_FALSE(symmetryWarning(db, {}).has_value());
+    db.hydrostaticStiffness(1, 4) = 1.0;  // sway-pitch, both diagonals 0: a contradiction
+    w = symmetryWarning(db, {});
+    ASSERT_TRUE(w.has_value());
+    EXPECT_CONTAINS(*w, "hydrostaticStiffness(sway, pitch) = 1, where both DOFs' diagonal terms are 0");
+    // A crossBody block towards another database, scaled by both databases' diagonals.
+    db = symmetricDb();
+    HydroDatabase other = symmetricDb();
+    other.name = "spar";
+    HydroCrossBlock block;
+    block.otherName = "spar";
+    block.addedMass = {MatrixX::Zero(6, 6), MatrixX::Zero(6, 6)};
+    block.damping = block.addedMass;
+    block.addedMass[0](2, 5) = 1.0;  // heave-yaw: 1 / sqrt(102 * 105) = 9.66e-3
+    db.crossBody.push_back(block);
+    EXPECT_FALSE(symmetryWarning(db, {nullptr}).has_value());  // a block the case leaves out is not checked
+    w = symmetryWarning(db, {&other});
+    ASSERT_TRUE(w.has_value());
+    EXPECT_CONTAINS(*w, "crossBody/spar/addedMass(heave, yaw) = 1 at 1 rad/s, 9.66e-03");
 }

@@ -14,7 +14,7 @@
 namespace {
 
 const char* usage =
-    "Usage: aqwaToOFreq [-case DIR] [-body NAME] [-help] FILE.LIS\n"
+    "Usage: aqwaToOFreq [-case DIR] [-body NAME] [-symmetry xz] [-help] FILE.LIS\n"
     "\n"
     "Reads an ANSYS AQWA-LINE listing of one structure (hydrostatic stiffness, added mass and damping per\n"
     "frequency, total Froude-Krylov + diffraction excitation, mass and inertia, all with respect to the\n"
@@ -27,6 +27,9 @@ const char* usage =
     "\n"
     "  -case DIR   the case directory (must exist)\n"
     "  -body NAME  the body and database name (default: the listing's file name without extension)\n"
+    "  -symmetry xz\n"
+    "              declare the hull symmetric about the plane y = 0: writes `symmetry xz;` into the hydroData,\n"
+    "              so that oFreq mirrors headings past the listing's (docs/hydro-data.md)\n"
     "  -help       print this message\n";
 
 bool validName(const std::string& s) {
@@ -47,20 +50,31 @@ int main(int argc, char** argv) {
     namespace fs = std::filesystem;
     using namespace ofreq;
     std::string caseDir = ".", body, listing;
+    HydroSymmetry symmetry = HydroSymmetry::none;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "-help" || a == "--help" || a == "-h") {
             std::cout << usage;
             return 0;
         }
-        if ((a == "-case" || a == "-body") && i + 1 >= argc)
-            return fail("found " + a + " without a value, expected " + a + (a == "-case" ? " DIR" : " NAME"));
+        if ((a == "-case" || a == "-body" || a == "-symmetry") && i + 1 >= argc)
+            return fail("found " + a + " without a value, expected " + a +
+                        (a == "-case"   ? " DIR"
+                         : a == "-body" ? " NAME"
+                                        : " xz"));
         if (a == "-case") {
             caseDir = argv[++i];
         } else if (a == "-body") {
             body = argv[++i];
+        } else if (a == "-symmetry") {
+            try {
+                symmetry = import::parseSymmetryOption(argv[++i]);
+            } catch (const InputError& e) {
+                return fail(e.what());
+            }
         } else if (!a.empty() && a[0] == '-') {
-            return fail("found the unknown option " + a + ", expected -case, -body or -help (aqwaToOFreq -help)");
+            return fail("found the unknown option " + a +
+                        ", expected -case, -body, -symmetry or -help (aqwaToOFreq -help)");
         } else if (listing.empty()) {
             listing = a;
         } else {
@@ -79,9 +93,10 @@ int main(int argc, char** argv) {
                   << "case: " << caseDir << "\n\nreading " << listing << '\n';
         const import::TextFile f(listing, listing);
         const import::aqwa::AqwaListing l = import::aqwa::readAqwaListing(f);
-        const import::aqwa::AqwaImport imp =
-            import::aqwa::importAqwa(l, f, body, fs::path(listing).filename().string());
+        import::aqwa::AqwaImport imp = import::aqwa::importAqwa(l, f, body, fs::path(listing).filename().string());
         for (const std::string& line : imp.log) std::cout << "    " << line << '\n';
+        for (const std::string& line : import::declareSymmetry(imp.imported, symmetry))
+            std::cout << "    " << line << '\n';
         std::cout << '\n';
         for (const char* rel : {"constant/bodies"})
             if (fs::exists(fs::path(caseDir) / rel, ec)) std::cout << "replacing " << rel << '\n';

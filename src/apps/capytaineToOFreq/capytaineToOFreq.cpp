@@ -20,7 +20,8 @@ using namespace ofreq::import::capytaine;
 
 const char* usage =
     "Usage: capytaineToOFreq [-case DIR] FILE.nc [-body NAME | -bodies '(a b ...)']\n"
-    "                        [-referencePoint '[NAME] (x y z)']... [-hydroOnly] [-help] [-version]\n"
+    "                        [-referencePoint '[NAME] (x y z)']... [-hydroOnly] [-symmetry xz] [-help]\n"
+    "                        [-version]\n"
     "\n"
     "Imports a Capytaine NetCDF dataset (Capytaine 2.x or 3.x, complex values split into a complex dimension)\n"
     "into the oFreq case DIR (default: the current directory). Writes constant/hydroData/<body> for each body,\n"
@@ -39,6 +40,8 @@ const char* usage =
     "                         the case's name of the body, and may be left out for a single body. Repeat it\n"
     "                         for each body. Where the dataset has rotation_center, a point given must equal it.\n"
     "  -hydroOnly             write only constant/hydroData (keep the case's own constant/bodies)\n"
+    "  -symmetry xz           declare the hull symmetric about the plane y = 0: writes `symmetry xz;` into every\n"
+    "                         hydroData, so that oFreq mirrors headings past the dataset's (docs/hydro-data.md)\n"
     "  -help                  print this message\n"
     "  -version               print the version\n";
 
@@ -82,15 +85,17 @@ std::pair<std::string, ofreq::Vector3> referencePoint(const std::string& text) {
     return {name, p};
 }
 
-int run(const std::string& caseDir, const std::string& file, const ImportOptions& options) {
+int run(const std::string& caseDir, const std::string& file, const ImportOptions& options,
+        ofreq::HydroSymmetry symmetry) {
     std::cout << "capytaineToOFreq " << OFREQ_VERSION << ": Capytaine NetCDF dataset -> oFreq case\n"
               << "case: " << caseDir << "\nfile: " << file << "\n\n";
     std::error_code ec;
     if (fs::exists(caseDir, ec) && !fs::is_directory(caseDir, ec))
         throw ofreq::InputError({"", 0, 0, "-case"}, "found the file " + caseDir + ", expected a case directory");
     const CapytaineDataset ds = readCapytaineDataset(file, file);
-    const ImportResult r = convertCapytaineDataset(ds, options);
+    ImportResult r = convertCapytaineDataset(ds, options);
     for (const std::string& line : r.log) std::cout << line << '\n';
+    for (const std::string& line : ofreq::import::declareSymmetry(r.imported, symmetry)) std::cout << line << '\n';
     std::string read, ignored;
     for (const std::string& v : ds.read) read += (read.empty() ? "" : " ") + v;
     for (const std::string& v : ds.ignored) ignored += (ignored.empty() ? "" : " ") + v;
@@ -116,6 +121,7 @@ int main(int argc, char** argv) {
     std::string caseDir = ".";
     std::string file;
     ImportOptions options;
+    ofreq::HydroSymmetry symmetry = ofreq::HydroSymmetry::none;
     try {
         for (int i = 1; i < argc; ++i) {
             const std::string a = argv[i];
@@ -138,6 +144,8 @@ int main(int argc, char** argv) {
                 if (options.bodies.empty()) usageError("-bodies needs at least one name, as '(a b ...)'");
             } else if (a == "-referencePoint") {
                 options.referencePoints.push_back(referencePoint(value()));
+            } else if (a == "-symmetry") {
+                symmetry = ofreq::import::parseSymmetryOption(value());
             } else if (a == "-hydroOnly") {
                 options.hydroOnly = true;
             } else if (!a.empty() && a[0] == '-') {
@@ -150,7 +158,7 @@ int main(int argc, char** argv) {
         }
         if (file.empty()) usageError("found no dataset file, expected capytaineToOFreq [-case DIR] FILE.nc");
         options.defaultName = fs::path(file).stem().string();
-        return run(caseDir, file, options);
+        return run(caseDir, file, options, symmetry);
     } catch (const ofreq::InputError& e) {
         std::cerr << "capytaineToOFreq: error: " << e.what() << '\n';
     } catch (const std::bad_alloc&) {

@@ -15,7 +15,8 @@
 namespace {
 
 const char* usage =
-    "Usage: nemohToOFreq [-case DIR] [-bodies '(a b ...)'] [-referencePoint '((x y z) ...)'] [-help] NEMOH_DIR\n"
+    "Usage: nemohToOFreq [-case DIR] [-bodies '(a b ...)'] [-referencePoint '((x y z) ...)'] [-symmetry xz]\n"
+    "                    [-help] NEMOH_DIR\n"
     "\n"
     "Reads a NEMOH run directory: Nemoh.cal, results/RadiationCoefficients.tec, results/ExcitationForce.tec,\n"
     "Mechanics/Kh.dat and, when present, Mechanics/Inertia.dat, Km.dat and Badd.dat. Writes into the case DIR\n"
@@ -34,6 +35,8 @@ const char* usage =
     "                         old spelling -referencePoints is accepted), for bodies without rotational DOFs:\n"
     "                         those with rotations are about Nemoh.cal's rotation centre, which their point\n"
     "                         must then equal\n"
+    "  -symmetry xz           declare the hulls symmetric about the plane y = 0: writes `symmetry xz;` into every\n"
+    "                         hydroData, so that oFreq mirrors headings past the run's (docs/hydro-data.md)\n"
     "  -help                  print this message\n";
 
 int fail(const std::string& message) {
@@ -64,6 +67,7 @@ int main(int argc, char** argv) {
     using namespace ofreq;
     std::string caseDir = ".", nemohDir;
     import::nemoh::NemohOptions options;
+    HydroSymmetry symmetry = HydroSymmetry::none;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "-help" || a == "--help" || a == "-h") {
@@ -71,11 +75,12 @@ int main(int argc, char** argv) {
             return 0;
         }
         const bool points = a == "-referencePoints" || a == "-referencePoint";
-        if ((a == "-case" || a == "-bodies" || points) && i + 1 >= argc)
+        if ((a == "-case" || a == "-bodies" || a == "-symmetry" || points) && i + 1 >= argc)
             return fail("found " + a + " without a value, expected " + a +
-                        (a == "-case"     ? " DIR"
-                         : a == "-bodies" ? " '(a b ...)'"
-                                          : " '((x y z) ...)'"));
+                        (a == "-case"       ? " DIR"
+                         : a == "-bodies"   ? " '(a b ...)'"
+                         : a == "-symmetry" ? " xz"
+                                            : " '((x y z) ...)'"));
         if (a == "-case") {
             caseDir = argv[++i];
         } else if (a == "-bodies") {
@@ -99,9 +104,15 @@ int main(int argc, char** argv) {
                 }
                 options.referencePoints.push_back(p);
             }
+        } else if (a == "-symmetry") {
+            try {
+                symmetry = import::parseSymmetryOption(argv[++i]);
+            } catch (const InputError& e) {
+                return fail(e.what());
+            }
         } else if (!a.empty() && a[0] == '-') {
             return fail("found the unknown option " + a +
-                        ", expected -case, -bodies, -referencePoint or -help (nemohToOFreq -help)");
+                        ", expected -case, -bodies, -referencePoint, -symmetry or -help (nemohToOFreq -help)");
         } else if (nemohDir.empty()) {
             nemohDir = a;
         } else {
@@ -117,8 +128,10 @@ int main(int argc, char** argv) {
     try {
         std::cout << "nemohToOFreq " << OFREQ_VERSION << ": NEMOH run -> oFreq case\n"
                   << "case: " << caseDir << "\n\nreading " << nemohDir << '\n';
-        const import::nemoh::NemohImport imp = import::nemoh::importNemoh(nemohDir, nemohDir, options);
+        import::nemoh::NemohImport imp = import::nemoh::importNemoh(nemohDir, nemohDir, options);
         for (const std::string& line : imp.log) std::cout << "    " << line << '\n';
+        for (const std::string& line : import::declareSymmetry(imp.imported, symmetry))
+            std::cout << "    " << line << '\n';
         std::cout << '\n';
         if (!imp.imported.bodies.empty() && fs::exists(fs::path(caseDir) / "constant/bodies", ec))
             std::cout << "replacing constant/bodies\n";

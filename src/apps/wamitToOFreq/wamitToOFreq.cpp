@@ -31,7 +31,8 @@ int main(int argc, char** argv) {
         }
         std::cout << self << " " << OFREQ_VERSION << ": WAMIT numeric output to oFreq hydroData\n"
                   << "case: " << o.caseDir << "\nprefix: " << o.prefix << "\n\n";
-        const wamit::ImportResult r = wamit::importWamit(o, std::cout);
+        wamit::ImportResult r = wamit::importWamit(o, std::cout);
+        for (const std::string& line : import::declareSymmetry(r.imported, o.symmetry)) std::cout << line << '\n';
         const std::vector<std::string> written = import::writeImportedCase(o.caseDir, r.imported, r.header);
         std::cout << '\n';
         for (const std::string& f : written) std::cout << "wrote " << f << '\n';

@@ -3,13 +3,15 @@
 #include <cctype>
 #include <cmath>
 
+#include "importers/ImportedCase.hpp"
 #include "importers/TextFile.hpp"
 
 namespace ofreq::wamit {
 
 const char* const usage =
     "Usage: wamitToOFreq [-case DIR] PREFIX [-rho R] [-g G] [-ulen L] [-bodies '(a b ...)']\n"
-    "                    [-referencePoint '((x y z) ...)'] [-frc FILE] [-out FILE] [-help] [-version]\n"
+    "                    [-referencePoint '((x y z) ...)'] [-frc FILE] [-out FILE] [-symmetry xz] [-help]\n"
+    "                    [-version]\n"
     "\n"
     "Converts WAMIT's non-dimensional numeric output PREFIX.1 (added mass, damping), PREFIX.3 (or PREFIX.2:\n"
     "excitation) and PREFIX.hst (hydrostatic and gravitational restoring) into constant/hydroData/<body>, one\n"
@@ -35,6 +37,8 @@ const char* const usage =
     "  -out FILE                  WAMIT's run log (default PREFIX.out, read when it is there): g, ULEN, water\n"
     "                             depth, density, XBODY and the displaced volumes; an option that contradicts\n"
     "                             it is a warning\n"
+    "  -symmetry xz               declare the hulls symmetric about the plane y = 0: writes `symmetry xz;` into\n"
+    "                             every hydroData, so that oFreq mirrors headings past the run's (docs/hydro-data.md)\n"
     "  -help                      print this message\n"
     "  -version                   print the version\n";
 
@@ -159,10 +163,12 @@ Options parseCommandLine(const std::vector<std::string>& args) {
             o.frc = value();
         else if (a == "-out")
             o.out = value();
+        else if (a == "-symmetry")
+            o.symmetry = import::parseSymmetryOption(value());
         else if (!a.empty() && a[0] == '-' && a.size() > 1)
             throw CommandLineError("found the option " + a +
                                    ", expected one of -case -rho -g -ulen -bodies "
-                                   "-referencePoint -frc -out -help -version");
+                                   "-referencePoint -frc -out -symmetry -help -version");
         else if (!o.prefix.empty())
             throw CommandLineError("found a second PREFIX '" + a + "' after '" + o.prefix + "', expected one");
         else

@@ -1,13 +1,14 @@
 #pragma once
 // wamitToOFreq's command line:
 //   wamitToOFreq [-case DIR] PREFIX [-rho R] [-g G] [-ulen L] [-bodies '(a b ...)']
-//                [-referencePoints '((x y z) ...)'] [-frc FILE] [-out FILE] [-help] [-version]
+//                [-referencePoint '((x y z) ...)'] [-frc FILE] [-out FILE] [-symmetry xz] [-help] [-version]
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "core/Types.hpp"
+#include "hydro/Symmetry.hpp"
 
 namespace ofreq::wamit {
 
@@ -25,6 +26,7 @@ struct Options {
     std::string frc;                       // empty: no Force Control File
     std::vector<std::string> notes;        // for the log (an old option spelling)
     std::string out;                       // empty: PREFIX.out when it is there
+    HydroSymmetry symmetry = HydroSymmetry::none;  // -symmetry xz: written into every hydroData
     bool help = false;
     bool version = false;
 };

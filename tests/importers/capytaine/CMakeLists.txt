@@ -12,3 +12,8 @@ gtest_discover_tests(capytaineImportTest TEST_PREFIX "capytaineImportTest." DISC
 # oFreq, compare with conj(capytaine.post_pro.rao).
 add_test(NAME capytaineValidation
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validate_capytaine.py --bin $<TARGET_FILE_DIR:oFreq>)
+
+# `symmetry xz` (docs/hydro-data.md): half.nc (0..180 degrees) with -symmetry xz against full.nc (0..330), one
+# Capytaine 2.3.1 computation of a hull symmetric about y = 0 (symmetry/README.md); its errors and warnings.
+add_test(NAME capytaineSymmetry
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/symmetry/test_symmetry.py --bin $<TARGET_FILE_DIR:oFreq>)

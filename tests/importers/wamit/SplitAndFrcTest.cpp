@@ -321,7 +321,7 @@ TEST(CommandLine, OptionsListsAndErrors) {
     EXPECT_EQ(message({"a", "-bodies", "(x y)", "-referencePoints", "((0 0 0))"}),
               "-referencePoint: found 1 points, expected one per body of -bodies (2)");
     EXPECT_EQ(message({"a", "b"}), "found a second PREFIX 'b' after 'a', expected one");
-    EXPECT_EQ(
-        message({"a", "-foo"}),
-        "found the option -foo, expected one of -case -rho -g -ulen -bodies -referencePoint -frc -out -help -version");
+    EXPECT_EQ(message({"a", "-foo"}),
+              "found the option -foo, expected one of -case -rho -g -ulen -bodies -referencePoint -frc -out -symmetry "
+              "-help -version");
 }

@@ -113,7 +113,7 @@ CASES = [
     ("-referencePoints for two bodies", None, ["-referencePoints", "((0 0 0) (1 1 1))"],
      ["-referencePoint: found 2 points, expected one per body (NBODY 1 from"]),
     ("-rho not a number", None, ["-rho", "heavy"], ["-rho: found 'heavy', expected a positive number"]),
-    ("unknown option", None, ["-depth", "70"], ["found the option -depth, expected one of -case -rho -g -ulen -bodies -referencePoint -frc -out -help -version"]),
+    ("unknown option", None, ["-depth", "70"], ["found the option -depth, expected one of -case -rho -g -ulen -bodies -referencePoint -frc -out -symmetry -help -version"]),
     ("no case directory", None, ["-case", "nowhere"], ["found no directory nowhere, expected the case directory"]),
 ]
 
