@@ -1161,31 +1161,22 @@ def _():
     return f, Expect(Loc(HYDRO_F, line_of(t, "(0.1 1 0.5 2)"), "frequencies", index=(2,)), found=[word("0.5")])
 
 
-@variant("bad value: hydroData symmetry yz (only none or xz)")
-def _():
-    f = base()
-    t = HYDRO.replace("referencePoint  (0 0 0);\n", "referencePoint  (0 0 0);\nsymmetry        yz;\n")
-    f[HYDRO_F] = t
-    return f, Expect(Loc(HYDRO_F, line_of(t, "symmetry        yz;"), "symmetry", index=()), found=[word("yz")],
-                     mentions=[word("none"), word("xz")])
+def symmetry_variant(name, point, value, found, mentions):
+    """`symmetry VALUE;` after the float's referencePoint (moved to POINT): an error at the symmetry line."""
+    def make():
+        f = base()
+        t = HYDRO.replace("referencePoint  (0 0 0);\n", f"referencePoint  {point};\nsymmetry        {value};\n")
+        f[HYDRO_F] = t
+        return f, Expect(Loc(HYDRO_F, line_of(t, f"symmetry        {value};"), "symmetry", index=()),
+                         found=found, mentions=mentions)
+    variant(name)(make)
 
 
-@variant("bad value: hydroData symmetry 3")
-def _():
-    f = base()
-    t = HYDRO.replace("referencePoint  (0 0 0);\n", "referencePoint  (0 0 0);\nsymmetry        3;\n")
-    f[HYDRO_F] = t
-    return f, Expect(Loc(HYDRO_F, line_of(t, "symmetry        3;"), "symmetry", index=()), found=[word("3")],
-                     mentions=[word("xz")])
-
-
-@variant("non-physical: hydroData symmetry xz with referencePoint off y = 0")
-def _():
-    f = base()
-    t = HYDRO.replace("referencePoint  (0 0 0);\n", "referencePoint  (0 5 0);\nsymmetry        xz;\n")
-    f[HYDRO_F] = t
-    return f, Expect(Loc(HYDRO_F, line_of(t, "symmetry        xz;"), "symmetry", index=()),
-                     found=[word("5")], mentions=["y = 0", "referencePoint"])
+symmetry_variant("bad value: hydroData symmetry yz (only none or xz)", "(0 0 0)", "yz", [word("yz")],
+                 [word("none"), word("xz")])
+symmetry_variant("bad value: hydroData symmetry 3", "(0 0 0)", "3", [word("3")], [word("xz")])
+symmetry_variant("non-physical: hydroData symmetry xz with referencePoint off y = 0", "(0 5 0)", "xz", [word("5")],
+                 ["y = 0", "referencePoint"])
 
 
 # ---- ranges -------------------------------------------------------------------------------------------------
