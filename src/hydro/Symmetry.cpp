@@ -24,8 +24,8 @@ struct Worst {
 };
 
 // Couplings of opposite parity in one matrix (rows `rowDofs`, columns `colDofs`) against 1e-3 sqrt(|M_ii M_jj|),
-// the diagonals taken from rowDiag (rows) and colDiag (columns). A coupling between two DOFs whose diagonals
-// vanish (sway and yaw in the hydrostatic stiffness) is held to the matrix's round-off, 1e-9 of its largest entry.
+// the diagonals taken from rowDiag (rows) and colDiag (columns). A coupling of a DOF whose diagonal vanishes
+// (sway or yaw in the hydrostatic stiffness) is held to the matrix's round-off, 1e-9 of its largest entry.
 void checkCouplings(const MatrixX& m, const MatrixX& rowDiag, const MatrixX& colDiag, const std::vector<Dof>& rowDofs,
                     const std::vector<Dof>& colDofs, const std::string& term, const std::string& at, Worst& worst) {
     if (m.size() == 0) return;
@@ -45,7 +45,7 @@ void checkCouplings(const MatrixX& m, const MatrixX& rowDiag, const MatrixX& col
                          ") = " + fmt(m(i, j), "%.4g") + at + ", " +
                          (scale > 0 ? fmt(v / scale, "%.2e") +
                                           " of the geometric mean of the two DOFs' diagonal terms (more than 1e-3)"
-                                    : "where both DOFs' diagonal terms are 0");
+                                    : "where a diagonal term is 0");
         }
 }
 

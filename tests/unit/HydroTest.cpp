@@ -487,7 +487,8 @@ TEST(HydroSymmetry, MirroredHeadingsTakeTheMirrorsExcitationWithTheParities) {
     for (std::size_t j = 0; j < run.size(); ++j)
         for (std::size_t i = 0; i < index.size(); ++i) {
             const int row = static_cast<int>(index[i]);
-            const double sign = run[j] > 180 ? xzParity(db.dofs[static_cast<std::size_t>(row)]) : 1;
+            const double parity[6] = {+1, -1, +1, -1, +1, -1};  // surge sway heave roll pitch yaw, by hand
+            const double sign = run[j] > 180 ? parity[row] : 1;
             const Complex want = sign * at(row, mirrorOf[j], 1.5);
             EXPECT_NEAR(std::abs(h.excitation(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) - want), 0,
                         1e-13)
@@ -496,6 +497,9 @@ TEST(HydroSymmetry, MirroredHeadingsTakeTheMirrorsExcitationWithTheParities) {
     // By hand: yaw (row 5) at 300 degrees, 1.5 rad/s: -(6 sin 60)(1, 1.5) = (-5.196..., -7.794...).
     EXPECT_NEAR(h.excitation(0, 0).real(), -6 * std::sqrt(3.0) / 2, 1e-12);
     EXPECT_NEAR(h.excitation(0, 0).imag(), -9 * std::sqrt(3.0) / 2, 1e-12);
+    // Roll (row 3, a rotation about x) at 300: -(4 sin 60)(1, 1.5).
+    EXPECT_NEAR(h.excitation(2, 0).real(), -4 * std::sqrt(3.0) / 2, 1e-12);
+    EXPECT_NEAR(h.excitation(2, 0).imag(), -6 * std::sqrt(3.0) / 2, 1e-12);
     // Surge (row 0, even) at 300: (11.5, 1) unchanged from 60.
     EXPECT_NEAR(h.excitation(1, 0).real(), 11.5, 1e-12);
     EXPECT_NEAR(h.excitation(1, 0).imag(), 1, 1e-12);
@@ -528,7 +532,7 @@ TEST(HydroSymmetry, OneWarningNamesTheWorstContradiction) {
                     "heave or pitch excitation there");
     db.symmetry = HydroSymmetry::none;  // nothing declared, nothing to contradict
     EXPECT_FALSE(symmetryWarning(db, {}).has_value());
-    // A sway-yaw-only stiffness whose diagonal vanishes (as a free-floating hull's does): held to round-off.
+    // Where a diagonal term vanishes (sway, yaw in a free-floating hull's C), a coupling is held to round-off.
     db = symmetricDb();
     db.hydrostaticStiffness.setZero();
     db.hydrostaticStiffness(2, 2) = 1e4;
@@ -537,7 +541,7 @@ TEST(HydroSymmetry, OneWarningNamesTheWorstContradiction) {
     db.hydrostaticStiffness(1, 4) = 1.0;  // sway-pitch, both diagonals 0: a contradiction
     w = symmetryWarning(db, {});
     ASSERT_TRUE(w.has_value());
-    EXPECT_CONTAINS(*w, "hydrostaticStiffness(sway, pitch) = 1, where both DOFs' diagonal terms are 0");
+    EXPECT_CONTAINS(*w, "hydrostaticStiffness(sway, pitch) = 1, where a diagonal term is 0");
     // A crossBody block towards another database, scaled by both databases' diagonals.
     db = symmetricDb();
     HydroDatabase other = symmetricDb();
