@@ -6,6 +6,7 @@
 
 #include "TestSupport.hpp"
 #include "assembly/MomentumMatrix.hpp"
+#include "hydro/Symmetry.hpp"
 #include "model/CaseModel.hpp"
 
 using namespace ofreq;
@@ -715,6 +716,45 @@ TEST(ModelHydro, DirectionOutsideTheDatabaseNamesBodyValueAndRange) {
     EXPECT_EQ(e.where().path, "hydroData/db/directions");
     EXPECT_CONTAINS(e.what(), "found the run's direction 180 degrees outside the hydrodynamic database of body float, "
                               "expected a direction in its range [0, 90] degrees");
+}
+
+TEST(ModelHydro, SymmetryXzServesTheMirroredHeadingsAndSaysSo) {
+    CaseDir c;
+    c.control("frequencies (0.5);\ndirections (0 270 315);\n")
+        .bodies(
+            "float { mass 1; inertia (1 0 0 1 0 1); centreOfMass (0 0 0); dofs (surge heave pitch); hydroBody db; }\n")
+        .hydro("db", hydroBody({"surge", "heave", "pitch"}, "(0 0 0)", {"0.2", "1.0"}, {"0", "90"}) + "symmetry xz;\n");
+    const CaseModel m = c.read();
+    EXPECT_EQ(m.hydro[0].symmetry, HydroSymmetry::xz);
+    EXPECT_TRUE(noteContains(m, "read constant/hydroData/db: 3 DOFs, 2 frequencies, 2 directions, symmetry xz"));
+    EXPECT_TRUE(noteContains(m,
+                             "body float: directions by the symmetry xz of constant/hydroData/db (mirrored in "
+                             "y = 0: sway, roll and yaw excitation reversed): 270 from 90, 315 from 45 degrees"));
+    EXPECT_TRUE(m.warnings.empty());  // diagonal matrices, no odd DOF: nothing contradicts the symmetry
+
+    // 0..90 mirrored covers 270..360, not 180.
+    CaseDir out;
+    out.control("frequencies (0.5);\ndirections (180);\n")
+        .bodies("float { mass 1; inertia (1 0 0 1 0 1); centreOfMass (0 0 0); hydroBody db; }\n")
+        .hydro("db", hydroBody(allSix, "(0 0 0)", {"0.2", "1.0"}, {"0", "90"}) + "symmetry xz;\n");
+    const InputError e = out.error();
+    EXPECT_EQ(e.where().path, "hydroData/db/directions");
+    EXPECT_CONTAINS(e.what(),
+                    "found the run's direction 180 degrees outside the hydrodynamic database of body float, "
+                    "expected a direction in its range [0, 90] degrees or, by its symmetry xz, the "
+                    "mirrored range [270, 360] degrees (+ 360 k)");
+
+    // Unit excitation in every DOF: sway, roll and yaw excited at heading 0 contradict the symmetry (one warning).
+    CaseDir odd;
+    odd.control("frequencies (0.5);\ndirections (0 270);\n")
+        .bodies("float { mass 1; inertia (1 0 0 1 0 1); centreOfMass (0 0 0); hydroBody db; }\n")
+        .hydro("db", hydroBody(allSix, "(0 0 0)", {"0.2", "1.0"}, {"0", "90"}) + "symmetry xz;\n");
+    const CaseModel w = odd.read();
+    ASSERT_EQ(w.warnings.size(), 1u);
+    EXPECT_CONTAINS(w.warnings[0],
+                    "constant/hydroData/db: declares symmetry xz, but its data are not symmetric about "
+                    "y = 0: the sway excitation at heading 0 degrees at 0.2 rad/s is 1, 1.00e+00");
+    EXPECT_CONTAINS(w.warnings[0], "(the worst of 6 such entries)");
 }
 
 TEST(ModelHydro, ValuesWithin1e9OfADatabasePointSnapToIt) {
