@@ -1161,6 +1161,24 @@ def _():
     return f, Expect(Loc(HYDRO_F, line_of(t, "(0.1 1 0.5 2)"), "frequencies", index=(2,)), found=[word("0.5")])
 
 
+def symmetry_variant(name, point, value, found, mentions):
+    """`symmetry VALUE;` after the float's referencePoint (moved to POINT): an error at the symmetry line."""
+    def make():
+        f = base()
+        t = HYDRO.replace("referencePoint  (0 0 0);\n", f"referencePoint  {point};\nsymmetry        {value};\n")
+        f[HYDRO_F] = t
+        return f, Expect(Loc(HYDRO_F, line_of(t, f"symmetry        {value};"), "symmetry", index=()),
+                         found=found, mentions=mentions)
+    variant(name)(make)
+
+
+symmetry_variant("bad value: hydroData symmetry yz (only none or xz)", "(0 0 0)", "yz", [word("yz")],
+                 [word("none"), word("xz")])
+symmetry_variant("bad value: hydroData symmetry 3", "(0 0 0)", "3", [word("3")], [word("xz")])
+symmetry_variant("non-physical: hydroData symmetry xz with referencePoint off y = 0", "(0 5 0)", "xz", [word("5")],
+                 ["y = 0", "referencePoint"])
+
+
 # ---- ranges -------------------------------------------------------------------------------------------------
 
 @variant("tabulated force evaluated outside its table (pump from 0.3, run at 0.2)")

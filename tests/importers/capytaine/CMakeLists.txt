@@ -17,3 +17,8 @@ add_test(NAME capytaineValidation
 # inertia_matrix, the RAOs against Capytaine's and against the full 6-DOF barge at heading 0.
 add_test(NAME capytaineSubsetValidation
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validate_subset.py --bin $<TARGET_FILE_DIR:oFreq>)
+
+# `symmetry xz` (docs/hydro-data.md): half.nc (0..180 degrees) with -symmetry xz against full.nc (0..330), one
+# Capytaine 2.3.1 computation of a hull symmetric about y = 0 (symmetry/README.md); its errors and warnings.
+add_test(NAME capytaineSymmetry
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/symmetry/test_symmetry.py --bin $<TARGET_FILE_DIR:oFreq>)
