@@ -448,6 +448,87 @@ class PowerAndStatistics(unittest.TestCase):
         self.assertTrue(any(w > 0 for w in want))
 
 
+def write_rao_case(name, headings, dofs=("surge", "sway", "heave", "roll", "pitch", "yaw")):
+    """A case of motion, velocity and acceleration tables of body float (one layout), 30 frequencies; in motion,
+    heave is zero (a panel with a note) and in the others it is not, so a figure drawn after motion must lose it."""
+    case = os.path.join(WORK, name)
+    omega = np.linspace(0.2, 2.5, 30)
+    for quantity, power in (("motion", 0), ("velocity", 1), ("acceleration", 2)):
+        rows = [(w, d, dof, 0 if (dof == "heave" and power == 0) else
+                 (1j * w) ** power * (k + 1) / (1 + (w - 0.3 * k) ** 2) * np.exp(-1j * (w + d / 90)))
+                for w in omega for d in headings for k, dof in enumerate(dofs)]
+        write_table(case, quantity, "float", rows)
+    return case
+
+
+def run_module(module, args):
+    with contextlib.redirect_stdout(io.StringIO()):
+        module.run(list(args))
+
+
+class Speed(unittest.TestCase):
+    """docs/plots.md, Speed: the figures of one layout are drawn in one matplotlib figure, each emptied of the one
+    before, and a glyph is rasterised once per process; the PNGs are the same bytes as fresh figures drawn by
+    matplotlib's own text rendering."""
+
+    def counting(self, module, args):
+        """(axes made, glyphs rasterised by FreeType) while oFreqPlot run(args) draws and writes its figures."""
+        import matplotlib.axes
+        from matplotlib import ft2font
+        counts = {"axes": 0, "glyphs": 0}
+        init, render = matplotlib.axes.Axes.__init__, getattr(ft2font.FT2Font, "_render_glyph", None)
+
+        def counted_init(self, *a, **k):
+            counts["axes"] += 1
+            init(self, *a, **k)
+
+        def counted_render(self, *a, **k):
+            counts["glyphs"] += 1
+            return render(self, *a, **k)
+        matplotlib.axes.Axes.__init__ = counted_init
+        if render is not None:
+            ft2font.FT2Font._render_glyph = counted_render
+        try:
+            run_module(module, args)
+        finally:
+            matplotlib.axes.Axes.__init__ = init
+            if render is not None:
+                ft2font.FT2Font._render_glyph = render
+        return counts["axes"], counts["glyphs"]
+
+    def test_one_set_of_axes_per_layout(self):
+        """Three RAO figures of 6 DOFs (12 panels each) make 12 axes, not 36; drawing them again makes no axes and
+        rasterises no glyph (everything drawn is already drawn once in this process)."""
+        case = write_rao_case("oneLayout", [0.0, 45.0, 90.0])  # 3 headings: a legend, no colour bar (an axes)
+        module = load_plot_module()
+        out = os.path.join(WORK, "oneLayoutFigures")
+        args = ["-case", case, "-output", out, "-jobs", "1"]
+        axes, glyphs = self.counting(module, args)
+        self.assertEqual(sorted(os.listdir(out)), ["acceleration_float.png", "motion_float.png", "velocity_float.png"])
+        self.assertEqual(axes, 12)
+        self.assertGreater(glyphs, 0)
+        self.assertEqual(self.counting(module, args), (0, 0))
+
+    def test_same_bytes_as_fresh_figures(self):
+        """Every figure of two cases (the synthetic one, 21 headings with colour bars, and the full twoBody case:
+        RAOs of bodies and points, power, spectra, statistics) drawn with reuse and the glyph cache is the same PNG
+        as the same figure drawn in a new matplotlib figure with matplotlib's own text drawing."""
+        for case in (write_rao_case("sameBytes", HEADINGS), FULL):
+            with self.subTest(case=os.path.basename(case)):
+                fast, fresh = os.path.join(case + "Fast"), os.path.join(case + "Fresh")
+                run_module(load_plot_module(), ["-case", case, "-output", fast, "-jobs", "1"])
+                module = load_plot_module()
+                module._CANVAS[:] = []
+                module._glyph_cache_canvas = lambda: None  # matplotlib's FigureCanvasAgg
+                module.release_figure = lambda fig: None  # every figure new
+                run_module(module, ["-case", case, "-output", fresh, "-jobs", "1"])
+                self.assertEqual(sorted(os.listdir(fast)), sorted(os.listdir(fresh)))
+                self.assertGreater(len(os.listdir(fast)), 2)
+                for f in sorted(os.listdir(fast)):
+                    with open(os.path.join(fast, f), "rb") as a, open(os.path.join(fresh, f), "rb") as b:
+                        self.assertTrue(a.read() == b.read(), f"{f}: not the bytes of a fresh figure")
+
+
 class Layout(unittest.TestCase):
     def test_nothing_drawn_at_the_edges(self):
         """Nothing is clipped: the outermost 2 pixels of every figure are background (titles, keys, axis labels
