@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
+#include <iterator>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -60,6 +61,46 @@ std::string readRegularFile(const std::filesystem::path& path, const std::string
     }
     content.resize(got);
     return content;
+}
+
+bool isInside(const std::filesystem::path& root, const std::filesystem::path& p) {
+    auto r = root.begin(), q = p.begin();
+    for (; r != root.end(); ++r, ++q) {
+        if (r->empty() && std::next(r) == root.end()) return true;  // root written with a trailing '/'
+        if (q == p.end() || *r != *q) return false;
+    }
+    return true;
+}
+
+std::filesystem::path caseRootOf(const std::filesystem::path& caseDir) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    fs::path root = fs::weakly_canonical(fs::absolute(caseDir, ec), ec);
+    if (ec) root = fs::absolute(caseDir, ec).lexically_normal();
+    return root;
+}
+
+void checkInsideCaseFile(const std::filesystem::path& caseRoot, const std::filesystem::path& caseDir,
+                         const std::string& relativePath, const SourceLocation& where) {
+    namespace fs = std::filesystem;
+    const std::string advice = ", outside the case: oFreq reads only files inside the case (copy the file into the case)";
+    std::error_code ec;
+    // The first link on the way that leads out is what the user must replace: name it and where it points.
+    fs::path p = caseDir;
+    fs::path shown;
+    for (const fs::path& part : fs::path(relativePath).lexically_normal()) {
+        p /= part;
+        shown /= part;
+        if (!fs::is_symlink(fs::symlink_status(p, ec))) continue;
+        const fs::path resolved = fs::weakly_canonical(fs::absolute(p, ec), ec);
+        if (!ec && isInside(caseRoot, resolved)) continue;
+        const fs::path target = fs::read_symlink(p, ec);
+        throw InputError(where, quoteInput(shown.generic_string()) + " is a symbolic link to " +
+                                    quoteInput(target.string()) + advice);
+    }
+    const fs::path resolved = fs::weakly_canonical(fs::absolute(caseDir / relativePath, ec), ec);
+    if (ec || !isInside(caseRoot, resolved))
+        throw InputError(where, quoteInput(relativePath) + " resolves to a file" + advice);
 }
 
 }  // namespace ofreq

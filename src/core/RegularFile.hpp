@@ -19,4 +19,18 @@ inline constexpr std::uintmax_t maxInputFileBytes = std::uintmax_t{512} << 20;
 std::string readRegularFile(const std::filesystem::path& path, const std::string& displayName,
                             const SourceLocation& where, std::uintmax_t maxBytes = maxInputFileBytes);
 
+// Whether `p` (absolute, normalised) is `root` or lies below it.
+bool isInside(const std::filesystem::path& root, const std::filesystem::path& p);
+
+// The case folder as absolute path with its symlinks resolved (the case folder itself may be a link): what
+// every case input must resolve below.
+std::filesystem::path caseRootOf(const std::filesystem::path& caseDir);
+
+// A case's input files follow the rule of #include: caseDir/relativePath must, with symlinks followed, lie
+// inside caseRoot (caseRootOf(caseDir)), so that a case cannot make oFreq read (and quote in its messages) a
+// file elsewhere on the machine. Throws InputError at `where` naming the first symbolic link on the way that
+// leads out of the case and its target (quoted, never anything of the file's content).
+void checkInsideCaseFile(const std::filesystem::path& caseRoot, const std::filesystem::path& caseDir,
+                         const std::string& relativePath, const SourceLocation& where);
+
 }  // namespace ofreq

@@ -1,7 +1,5 @@
 #include "dictionary/Parser.hpp"
 
-#include <iterator>
-
 #include "core/RegularFile.hpp"
 #include "core/Text.hpp"
 #include "dictionary/Lexer.hpp"
@@ -10,16 +8,6 @@ namespace ofreq::dict {
 namespace fs = std::filesystem;
 
 namespace {
-
-// Whether `p` (absolute, normalised) is `root` or lies below it.
-bool inside(const fs::path& root, const fs::path& p) {
-    auto r = root.begin(), q = p.begin();
-    for (; r != root.end(); ++r, ++q) {
-        if (r->empty() && std::next(r) == root.end()) return true;  // root written with a trailing '/'
-        if (q == p.end() || *r != *q) return false;
-    }
-    return true;
-}
 
 // The displayed name of a file included from `from`: relative to the case where possible.
 std::string displayNameOf(const std::string& includerDisplay, const std::string& target) {
@@ -30,9 +18,14 @@ std::string displayNameOf(const std::string& includerDisplay, const std::string&
 class Parser {
 public:
     Parser(std::shared_ptr<SourceSet> sources, const fs::path& caseDir) : sources_(std::move(sources)) {
-        std::error_code ec;
-        caseRoot_ = fs::weakly_canonical(fs::absolute(caseDir, ec), ec);
-        if (ec) caseRoot_ = fs::absolute(caseDir, ec).lexically_normal();
+        caseRoot_ = caseRootOf(caseDir);
+    }
+
+    // The top-level file: like an #include, it must lie inside the case once symlinks are followed.
+    const SourceFile& readCaseFile(const fs::path& caseDir, const std::string& relativePath) {
+        const SourceLocation where{relativePath, 0, 0, ""};
+        checkInsideCaseFile(caseRoot_, caseDir, relativePath, where);
+        return read(caseDir / relativePath, relativePath, where);
     }
 
     // Reads a file (the top-level one or an include) through readRegularFile (regular files only, bounded size)
@@ -332,7 +325,7 @@ private:
         // files elsewhere on the machine.
         std::error_code ec;
         const fs::path resolved = fs::weakly_canonical(fs::absolute(target, ec), ec);
-        if (ec || !inside(caseRoot_, resolved))
+        if (ec || !isInside(caseRoot_, resolved))
             fail(name, d.path(),
                  "found " + std::string(t.text) + " " + quoted +
                      ", which leaves the case directory, expected a file inside the case");
@@ -369,7 +362,7 @@ private:
 Dictionary parseFile(const fs::path& caseDir, const std::string& relativePath, const std::string& name) {
     auto sources = std::make_shared<SourceSet>();
     Parser parser(sources, caseDir);
-    const SourceFile& file = parser.read(caseDir / relativePath, relativePath, {relativePath, 0, 0, ""});
+    const SourceFile& file = parser.readCaseFile(caseDir, relativePath);
     Dictionary d(name, &file, 1, sources);
     parser.parseFileInto(d, file, 0);
     return d;

@@ -153,6 +153,45 @@ def _():
     return Attack(f, tb.Loc(B, lines(tb.BODIES)), found=["constant/sparse", "512 MB"], setup=setup)
 
 
+# ---- case files linked outside the case --------------------------------------------------------------------
+# Every case input follows the rule of #include: a symbolic link is followed only when it resolves inside the
+# case, so that a case cannot make oFreq read (and quote in a message) a file elsewhere on the machine.
+
+SECRET = "secretKey TOP-SECRET-4242\n"
+
+
+def link_outside(rel, directory=False):
+    """Replaces rel (a file, or with directory=True the folder holding it) by a symbolic link to a copy outside
+    the case whose file rel holds SECRET."""
+    def setup(case):
+        outside = os.path.join(os.path.dirname(case), "outside")
+        inner = os.path.dirname(rel) if directory else rel
+        p = os.path.join(case, inner)
+        if directory:
+            shutil.copytree(p, os.path.join(outside, inner))
+            shutil.rmtree(p)
+            target = os.path.join(outside, inner)
+            with open(os.path.join(outside, rel), "w") as fh:
+                fh.write(SECRET)
+        else:
+            os.makedirs(outside, exist_ok=True)
+            target = os.path.join(outside, os.path.basename(rel))
+            with open(target, "w") as fh:
+                fh.write(SECRET)
+            os.remove(p)
+        os.symlink(target, p)
+    return setup
+
+
+for _rel in list(tb.BASE):
+    attack("%s is a symbolic link to a file outside the case" % _rel)(
+        lambda rel=_rel: Attack(tb.base(), tb.Loc(rel), found=["symbolic link", "outside the case"],
+                                absent=["TOP-SECRET", "secretKey"], setup=link_outside(rel)))
+
+attack("constant/hydroData is a symbolic link to a folder outside the case")(
+    lambda: Attack(tb.base(), tb.Loc("constant/hydroData/float"), found=["constant/hydroData", "outside the case"],
+                   absent=["TOP-SECRET", "secretKey"], setup=link_outside("constant/hydroData/float", True)))
+
 # ---- the top-level file --------------------------------------------------------------------------------------
 
 def replace_bodies(make):
@@ -170,12 +209,14 @@ def _():
 
 @attack("constant/bodies is /dev/zero")
 def _():
-    return Attack(tb.base(), tb.Loc(B), found=["device"], setup=replace_bodies(lambda p: os.symlink("/dev/zero", p)))
+    # a link to a device outside the case is refused as outside; a device inside it as not a regular file
+    return Attack(tb.base(), tb.Loc(B), found=[re.compile("device|outside the case")],
+                  setup=replace_bodies(lambda p: os.symlink("/dev/zero", p)))
 
 
 @attack("constant/bodies is /dev/urandom")
 def _():
-    return Attack(tb.base(), tb.Loc(B), found=["device"],
+    return Attack(tb.base(), tb.Loc(B), found=[re.compile("device|outside the case")],
                   setup=replace_bodies(lambda p: os.symlink("/dev/urandom", p)))
 
 
@@ -281,9 +322,9 @@ class Runner(tb.Suite):
         try:
             p = subprocess.run([self.ofreq, "-case", case], cwd=self.tmp, stdout=subprocess.PIPE,
                                stderr=subprocess.PIPE, timeout=30)
-            rc, raw = p.returncode, p.stderr
+            rc, raw, out = p.returncode, p.stderr, p.stdout.decode("utf-8", "replace")
         except subprocess.TimeoutExpired:
-            rc, raw = None, b"timeout after 30 s"
+            rc, raw, out = None, b"timeout after 30 s", ""
         now = resource.getrusage(resource.RUSAGE_CHILDREN)
         seconds = (now.ru_utime - used.ru_utime) + (now.ru_stime - used.ru_stime)
         err = raw.decode("utf-8", "replace")
@@ -306,7 +347,7 @@ class Runner(tb.Suite):
             if not tb.has(err, f):
                 reasons.append("does not show %s" % tb.show(f))
         for f in a.absent:
-            if f in err:
+            if f in err or f in out:
                 reasons.append("shows %r" % f)
         if not printable_ascii(raw):
             reasons.append("prints raw bytes")
@@ -328,15 +369,38 @@ class Runner(tb.Suite):
             os.makedirs(os.path.dirname(p), exist_ok=True)
             with open(p, "wb") as fh:
                 fh.write(text.encode("latin-1"))
-        rc, out, err = tb.run([self.ofreq, "-case", case], cwd=self.tmp)
+        self.runs_as(name, case, case, reference)
+
+    def runs_as(self, name, run, case, reference):
+        """oFreq -case run (case, or a link to it) must exit 0 and write the reference's bytes."""
+        rc, out, err = tb.run([self.ofreq, "-case", run], cwd=self.tmp)
         reasons = [] if rc == 0 else ["exit status %s, expected 0" % rc]
         for q in ("0.2/motion", "0.6/acceleration", "postProcessing/motion/spar.dat"):
             a, b = os.path.join(case, q), os.path.join(reference, q)
             if not os.path.exists(a):
                 reasons.append("no %s" % q)
             elif open(a, "rb").read() != open(b, "rb").read():
-                reasons.append("%s differs from the LF case's" % q)
+                reasons.append("%s differs from the reference case's" % q)
         self.result(name, reasons, err if reasons else None)
+
+    def linked_inside(self, name, reference):
+        """The base case with every input file a symbolic link to a file elsewhere inside the case (relative and
+        absolute links, one through a linked folder), run through a link to the case folder, writes the
+        reference's bytes."""
+        holder = self.newdir(name)
+        case = os.path.join(holder, "case")
+        tb.write_case(case, tb.BASE)
+        store = os.path.join(case, "store")
+        os.makedirs(store)
+        for k, rel in enumerate(sorted(tb.BASE)):
+            p = os.path.join(case, rel)
+            kept = os.path.join(store, rel.replace("/", "_"))
+            os.rename(p, kept)
+            os.symlink(kept if k % 2 else os.path.relpath(kept, os.path.dirname(p)), p)
+        os.rename(os.path.join(case, "constant", "hydroData"), os.path.join(store, "hydroData"))
+        os.symlink(os.path.join("..", "store", "hydroData"), os.path.join(case, "constant", "hydroData"))
+        os.symlink(case, os.path.join(holder, "link"))
+        self.runs_as(name, os.path.join(holder, "link"), case, reference)
 
 
 def snapshot(root):
@@ -384,6 +448,7 @@ def main() -> int:
             files[B] = files[B].replace("\n", "\r")
             s.bad("line ends: an error in a CR-only file names its line", files,
                   tb.Expect(tb.Loc(B, line, "float/mass"), found=["heavy"]))
+            s.linked_inside("links: case files linked inside the case, through a linked case folder, are read", ref)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     return tb.summary(t0, s.passed, len(s.failed))
