@@ -20,15 +20,22 @@ bool parseNumber(std::string_view f, double& value) {
 
 TextFile::TextFile(const std::filesystem::path& path, std::string displayName) : name_(std::move(displayName)) {
     text_ = readRegularFile(path, name_, {name_, 0, 0, ""});
-    std::size_t start = 0;
-    for (std::size_t i = 0; i <= text_.size(); ++i) {
-        if (i == text_.size() || text_[i] == '\n') {
-            std::size_t end = i;
-            if (end > start && text_[end - 1] == '\r') --end;
-            if (i < text_.size() || end > start) lines_.emplace_back(text_.data() + start, end - start);
-            start = i + 1;
-        }
+    lines_ = splitLines(text_);
+}
+
+std::vector<std::string_view> splitLines(std::string_view text) {
+    std::vector<std::string_view> lines;
+    std::size_t i = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
+    std::size_t start = i;
+    const std::size_t n = text.size();
+    for (; i < n; ++i) {
+        if (text[i] != '\n' && text[i] != '\r') continue;
+        lines.push_back(text.substr(start, i - start));
+        if (text[i] == '\r' && i + 1 < n && text[i + 1] == '\n') ++i;
+        start = i + 1;
     }
+    if (start < n) lines.push_back(text.substr(start));
+    return lines;
 }
 
 std::vector<std::string_view> splitFields(std::string_view l) {

@@ -1,6 +1,6 @@
 #pragma once
 // A text file of numbers, as BEM codes write them (WAMIT .1/.3/.hst, NEMOH .tec/.dat, AQWA listings):
-// read whole, split into lines and whitespace-separated fields, numbers parsed with std::from_chars
+// read whole, split into lines (splitLines: byte-order mark skipped, LF, CRLF or CR) and whitespace-separated fields, numbers parsed with std::from_chars
 // (Fortran's 1.0D+03 exponents too). Errors name the file (relative to where the user pointed) and the line.
 #include <filesystem>
 #include <string>
@@ -39,6 +39,11 @@ private:
     std::string text_;
     std::vector<std::string_view> lines_;
 };
+
+// The lines of a text file as BEM codes and editors write them: a UTF-8 byte-order mark at the start is skipped,
+// a line ends at LF, CRLF or a lone CR (old Mac files), so that line numbers are the editor's; a last line with no
+// line end counts, the line end after the last line does not start another.
+std::vector<std::string_view> splitLines(std::string_view text);
 
 // The whitespace- (or comma-) separated fields of a piece of text.
 std::vector<std::string_view> splitFields(std::string_view text);

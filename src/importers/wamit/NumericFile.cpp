@@ -1,6 +1,8 @@
 #include "importers/wamit/NumericFile.hpp"
 
+#include <cctype>
 #include <cmath>
+#include <string_view>
 
 #include "core/Errors.hpp"
 #include "core/Text.hpp"
@@ -16,6 +18,28 @@ std::string countsText(const std::vector<std::size_t>& counts) {
         s += std::to_string(counts[k]);
     }
     return s;
+}
+
+// Whether a field that is not a number was meant as one (a damaged number: Fortran's 1.#INF, C's 0x1p3, 1e400
+// beyond a double, NaN, Infinity): it starts like a number, or is a spelling of a non-finite value.
+bool looksLikeNumber(std::string_view f) {
+    std::size_t k = (!f.empty() && (f[0] == '+' || f[0] == '-')) ? 1 : 0;
+    auto digit = [&](std::size_t j) { return j < f.size() && std::isdigit(static_cast<unsigned char>(f[j])); };
+    if (digit(k) || (k < f.size() && f[k] == '.' && digit(k + 1))) return true;
+    std::string word;
+    for (std::size_t j = k; j < f.size() && word.size() < 9; ++j)
+        word += static_cast<char>(std::tolower(static_cast<unsigned char>(f[j])));
+    return word == "nan" || word == "inf" || word == "infinity" || word.rfind("nan(", 0) == 0;
+}
+
+// WAMIT's NUMHDR=1 header line is text (" PER  I  J  Abar(I,J) ..."): a first line is taken for it only when its
+// first field does not look like a number and the line holds a letter; a first row that is a damaged number row
+// (a byte that breaks the first number) is an error, never a row silently dropped as a header.
+bool isHeaderLine(std::string_view line, std::string_view firstField) {
+    if (looksLikeNumber(firstField)) return false;
+    for (char c : line)
+        if (std::isalpha(static_cast<unsigned char>(c))) return true;
+    return false;
 }
 
 }  // namespace
@@ -37,6 +61,9 @@ NumericFile readNumericFile(const import::TextFile& f, const std::vector<std::si
         if (fields.empty()) continue;
         double first = 0;
         if (out.rows.empty() && out.headerLines == 0 && !import::parseNumber(fields[0], first)) {
+            if (!isHeaderLine(f.line(i), fields[0]))
+                f.fail(i, "found '" + quoteInput(fields[0]) + "' in field 1 of the first line, expected a number (" +
+                              layout + ") or a header line of text (NUMHDR=1)");
             out.headerLines = 1;  // NUMHDR=1: WAMIT writes one header line
             continue;
         }

@@ -6,6 +6,7 @@
 #include "core/Errors.hpp"
 #include "core/RegularFile.hpp"
 #include "core/Text.hpp"
+#include "importers/TextFile.hpp"
 
 namespace ofreq::wamit {
 namespace fs = std::filesystem;
@@ -34,11 +35,11 @@ bool isKey(const std::string& k) {
 }  // namespace
 
 void parseRunConfig(const std::string& text, const std::string& displayName, RunConfig& into) {
-    std::istringstream in(text);
-    std::string line;
     int n = 0;
-    while (std::getline(in, line)) {
+    // The lines as every importer's text reader splits them (byte-order mark skipped; LF, CRLF or CR).
+    for (const std::string_view view : import::splitLines(text)) {
         ++n;
+        const std::string line(view);
         const std::size_t eq = line.find('=');
         if (eq == std::string::npos) continue;
         std::string key = trim(line.substr(0, eq));

@@ -31,3 +31,10 @@ add_test(NAME importStarterControlDict
           --wamit $<TARGET_FILE:wamitToOFreq> --aqwa $<TARGET_FILE:aqwaToOFreq> --nemoh $<TARGET_FILE:nemohToOFreq>
           --ofreq $<TARGET_FILE:oFreq> --data ${PROJECT_SOURCE_DIR}/tests/importers
           --work ${CMAKE_CURRENT_BINARY_DIR}/starterControl)
+
+# Every importer's text files: a UTF-8 byte-order mark skipped, LF, CRLF and CR line ends alike, line numbers
+# the editor's (each text input of a WAMIT, NEMOH and AQWA run in two variants against the plain import).
+add_test(NAME importerLineEnds
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_line_ends.py
+          --bin $<TARGET_FILE_DIR:wamitToOFreq> --work ${CMAKE_CURRENT_BINARY_DIR}/lineEnds)
+set_tests_properties(importerLineEnds PROPERTIES LABELS "badInput;sanitize")

@@ -87,3 +87,15 @@ TEST(TextFile, ParsesFortranNumbersAndNamesTheLineOfABadField) {
         EXPECT_NE(std::string(e.what()).find("NaN"), std::string::npos);
     }
 }
+
+TEST(TextFile, SplitsLinesAtLfCrlfAndLoneCrAfterAByteOrderMark) {
+    // Written by hand: BOM, then "a" CRLF "b" CR "c" LF (empty line) LF "d" with no line end.
+    const std::vector<std::string_view> lines = import::splitLines("\xEF\xBB\xBF" "a\r\nb\rc\n\nd");
+    const std::vector<std::string_view> expected{"a", "b", "c", "", "d"};
+    EXPECT_EQ(lines, expected);
+    // The line end after the last line does not start another; a BOM alone is an empty file.
+    EXPECT_EQ(import::splitLines("x\r").size(), 1u);
+    EXPECT_TRUE(import::splitLines("\xEF\xBB\xBF").empty());
+    // A BOM is skipped only at the start.
+    EXPECT_EQ(import::splitLines("x\n\xEF\xBB\xBFy")[1], "\xEF\xBB\xBFy");
+}

@@ -71,6 +71,17 @@ CASES = [
      ["tanker.hst:15: found 'nan' in field 3, expected a finite number"]),
     ("Inf in .frc", edit("tanker.frc", lambda l: l[:12] + ["Inf 0 0 0 0 0\n"] + l[13:]), ["-frc", "tanker.frc"],
      ["tanker.frc:13: found 'Inf', expected EXDAMP(1,1)"]),
+    # A first row whose first number is damaged is not WAMIT's NUMHDR header line (text): an error at line 1,
+    # never the row dropped (the reviewer's finding 5: A(0) surge-surge silently 0).
+    ("Fortran 1.#INF in the first row of .1", edit("tanker.1", lambda l: [l[0].replace("-0.100000E+01", "1.#INF")] + l[1:]),
+     [], ["tanker.1:1: found '1.#INF' in field 1 of the first line, expected a number (PER I J Abar(I,J) Bbar(I,J)) "
+          "or a header line of text (NUMHDR=1)"]),
+    ("C hexadecimal 0x1p3 in the first row of .1", edit("tanker.1", lambda l: [l[0].replace("-0.100000E+01", "0x1p3")] + l[1:]),
+     [], ["tanker.1:1: found '0x1p3' in field 1 of the first line"]),
+    ("1e400 in the first row of .3", edit("tanker.3", lambda l: [replace_field(l[0], 0, "1e400")] + l[1:]),
+     [], ["tanker.3:1: found '1e400' in field 1 of the first line"]),
+    ("-Infinity in the first row of .hst", edit("tanker.hst", lambda l: [replace_field(l[0], 0, "-Infinity")] + l[1:]),
+     [], ["tanker.hst:1: found '-Infinity' in field 1"]),
     ("mode 7 in a one-body .1", edit("tanker.1", lambda l: [replace_field(l[0], 2, "7")] + l[1:]), [],
      ["tanker.1:1: found modes up to 7, expected a multiple of 6"]),
     ("two -bodies for a one-body run", None, ["-bodies", "(a b)"],
