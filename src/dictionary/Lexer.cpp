@@ -43,34 +43,37 @@ bool isControl(char c) {
 
 }  // namespace
 
-std::vector<Token> tokenize(const SourceFile& file) {
-    const std::string& s = file.content;
-    const std::size_t n = s.size();
-    std::vector<Token> tokens;
-    tokens.reserve(n / 16 + 16);
-    int line = 1;
+Lexer::Lexer(const SourceFile& file, bool convertNumbers) : file_(file), s_(file.content), convert_(convertNumbers) {
     // A UTF-8 byte-order mark (what some Windows editors write first) is not text.
-    std::size_t i = s.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
-    // A line ends at LF, CRLF or a lone CR (old Mac files): one line each.
+    if (s_.compare(0, 3, "\xEF\xBB\xBF") == 0) i_ = 3;
+}
+
+Token Lexer::make(Token::Kind kind, std::size_t from, std::size_t to, int line) const {
+    Token t;
+    t.kind = kind;
+    t.text = std::string_view(s_.data() + from, to - from);
+    t.line = line;
+    t.file = &file_;
+    return t;
+}
+
+// A line ends at LF, CRLF or a lone CR (old Mac files): one line each.
+void Lexer::skipLineEnd() {
+    ++line_;
+    i_ += (s_[i_] == '\r' && i_ + 1 < s_.size() && s_[i_ + 1] == '\n') ? 2 : 1;
+}
+
+Token Lexer::next() {
+    const std::string& s = s_;
+    const std::size_t n = s.size();
+    std::size_t& i = i_;
     auto lineEnd = [&](std::size_t k) { return s[k] == '\n' || s[k] == '\r'; };
-    auto skipLineEnd = [&] {
-        ++line;
-        i += (s[i] == '\r' && i + 1 < n && s[i + 1] == '\n') ? 2 : 1;
+    // Ends the token stream with an Invalid token (then End): the parser reports it where it stands.
+    auto invalid = [&](std::size_t from, std::size_t to, int at) {
+        ended_ = true;
+        return make(Token::Kind::Invalid, from, to, at);
     };
-    auto push = [&](Token::Kind kind, std::string_view text, int at) {
-        Token t;
-        t.kind = kind;
-        t.text = text;
-        t.line = at;
-        t.file = &file;
-        tokens.push_back(t);
-    };
-    // Ends the token list with an Invalid token (then End): the parser reports it where it stands.
-    auto invalid = [&](std::string_view text, int at) {
-        push(Token::Kind::Invalid, text, at);
-        push(Token::Kind::End, {}, at);
-        return tokens;
-    };
+    if (ended_) return make(Token::Kind::End, n, n, line_);
     while (i < n) {
         const char c = s[i];
         if (lineEnd(i)) { skipLineEnd(); continue; }
@@ -80,7 +83,7 @@ std::vector<Token> tokenize(const SourceFile& file) {
             continue;
         }
         if (c == '/' && i + 1 < n && s[i + 1] == '*') {
-            const int start = line;
+            const int start = line_;
             const std::size_t from = i;
             i += 2;
             bool closed = false;
@@ -89,19 +92,13 @@ std::vector<Token> tokenize(const SourceFile& file) {
                 if (lineEnd(i)) skipLineEnd();
                 else ++i;
             }
-            if (!closed) return invalid(std::string_view(s.data() + from, 2), start);
+            if (!closed) return invalid(from, from + 2, start);
             continue;
         }
-        Token t;
-        t.line = line;
-        t.file = &file;
-        if (isControl(c)) return invalid(std::string_view(s.data() + i, 1), line);
+        if (isControl(c)) return invalid(i, i + 1, line_);
         if (isPunctChar(c)) {
-            t.kind = Token::Kind::Punct;
-            t.text = std::string_view(s.data() + i, 1);
             ++i;
-            tokens.push_back(t);
-            continue;
+            return make(Token::Kind::Punct, i - 1, i, line_);
         }
         if (c == '"') {
             const std::size_t start = ++i;
@@ -109,38 +106,34 @@ std::vector<Token> tokenize(const SourceFile& file) {
                 if (s[i] == '\\' && i + 1 < n && !lineEnd(i + 1)) ++i;
                 ++i;
             }
-            if (i >= n || s[i] != '"') return invalid(std::string_view(s.data() + start - 1, i - start + 1), line);
-            t.kind = Token::Kind::String;
-            t.text = std::string_view(s.data() + start, i - start);
+            if (i >= n || s[i] != '"') return invalid(start - 1, i, line_);
             ++i;
-            tokens.push_back(t);
-            continue;
+            return make(Token::Kind::String, start, i - 1, line_);
         }
         const std::size_t start = i;
         while (i < n && !isSpace(s[i]) && !isPunctChar(s[i]) && s[i] != '"' && !isControl(s[i]) &&
                !(s[i] == '/' && i + 1 < n && (s[i + 1] == '/' || s[i + 1] == '*')))
             ++i;
-        t.text = std::string_view(s.data() + start, i - start);
+        Token t = make(Token::Kind::Word, start, i, line_);
         const bool numeric = isDigit(c) || ((c == '-' || c == '+' || c == '.') && t.text.size() > 1 &&
                                             (isDigit(t.text[1]) || (t.text[1] == '.' && t.text.size() > 2 &&
                                                                     isDigit(t.text[2]))));
         if (numeric) {
+            t.kind = Token::Kind::Number;
+            if (!convert_) return t;
             const char* first = t.text.data();
             const char* last = first + t.text.size();
             if (*first == '+') ++first;
             double value = 0.0;
             const auto [ptr, ec] = std::from_chars(first, last, value);
-            if (ptr != last || (ec != std::errc() && ec != std::errc::result_out_of_range)) return invalid(t.text, line);
-            t.kind = Token::Kind::Number;
+            if (ptr != last || (ec != std::errc() && ec != std::errc::result_out_of_range))
+                return invalid(start, i, line_);
             t.number = value;
             t.outOfRange = ec == std::errc::result_out_of_range;
-        } else {
-            t.kind = Token::Kind::Word;
         }
-        tokens.push_back(t);
+        return t;
     }
-    push(Token::Kind::End, {}, line);
-    return tokens;
+    return make(Token::Kind::End, n, n, line_);
 }
 
 }  // namespace ofreq::dict

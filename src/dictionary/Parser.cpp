@@ -1,5 +1,7 @@
 #include "dictionary/Parser.hpp"
 
+#include <new>
+
 #include "core/RegularFile.hpp"
 #include "core/Text.hpp"
 #include "dictionary/Lexer.hpp"
@@ -44,22 +46,58 @@ public:
     }
 
     void parseFileInto(Dictionary& target, const SourceFile& file, int depth) {
-        const std::vector<Token> tokens = tokenize(file);
-        std::size_t pos = 0;
-        Frame frame{tokens, pos, file, depth};
+        spendFileTokens(file);
+        Frame frame(file, depth);
         parseBody(target, frame, /*closing=*/false, 0, 0);
         checkHeader(target);
     }
 
 private:
+    // The tokens of one file, pulled from its Lexer one at a time (the parse keeps only what entries hold).
     struct Frame {
-        const std::vector<Token>& tokens;
-        std::size_t& pos;
+        Lexer lexer;
         const SourceFile& file;
         int depth;
-        const Token& peek() const { return tokens[pos]; }
-        const Token& next() { const Token& t = tokens[pos]; if (t.kind != Token::Kind::End) ++pos; return t; }
+        Token ahead;       // the next token
+        int lastLine = 0;  // the line of the token taken last
+        Frame(const SourceFile& f, int d) : lexer(f), file(f), depth(d), ahead(lexer.next()) {}
+        Token peek() const { return ahead; }
+        // How many tokens come before the next ';' (or '{', '}', the end), counted on a copy of the lexer
+        // without number conversion: what a long value reserves once instead of growing (a vector that doubles
+        // holds its old and new storage at once, 1.5 to 2 times the value's tokens).
+        std::size_t tokensToSemicolon() const {
+            Lexer probe = lexer.counter();
+            std::size_t n = 0;
+            for (Token t = ahead; t.kind != Token::Kind::End && t.kind != Token::Kind::Invalid &&
+                                  !t.isPunct(';') && !t.isPunct('{') && !t.isPunct('}');
+                 t = probe.next())
+                ++n;
+            return n;
+        }
+        Token next() {
+            const Token t = ahead;
+            if (t.kind != Token::Kind::End) {
+                lastLine = t.line;
+                ahead = lexer.next();
+            }
+            return t;
+        }
     };
+
+    // A value of at least this many tokens reserves what it still needs (Frame::tokensToSemicolon).
+    static constexpr std::size_t reserveFrom = 4096;
+
+    // Counts the tokens of `file` against maxParseTokens before parsing it, so that a file over the limit is
+    // refused before anything of it is built (a pass without number conversion: fast, and no memory).
+    void spendFileTokens(const SourceFile& file) {
+        Lexer lexer(file, /*convertNumbers=*/false);
+        for (Token t = lexer.next(); t.kind != Token::Kind::End; t = lexer.next())
+            if (++tokens_ > maxParseTokens)
+                fail(t, "",
+                     "found more than " + std::to_string(maxParseTokens) +
+                         " tokens in one parse (a file with its #includes), expected at most " +
+                         std::to_string(maxParseTokens) + " (docs/case-format.md, Limits)");
+    }
 
     [[noreturn]] static void fail(const Token& t, const std::string& path, const std::string& message) {
         throw InputError({t.file ? t.file->displayName : std::string(), t.line, t.line, path}, message);
@@ -199,7 +237,7 @@ private:
                 f.next();
                 auto sub = std::make_unique<Dictionary>(e.path(), t.file, t.line, sources_);
                 parseBody(*sub, f, true, v.line, nesting + 1);
-                e.setLastLine(f.tokens[f.pos - 1].line);
+                e.setLastLine(f.lastLine);
                 e.setDict(std::move(sub));
             } else {
                 parseValue(e, f, d);
@@ -274,6 +312,8 @@ private:
                 out.insert(out.end(), m->tokens().begin(), m->tokens().end());
                 continue;
             }
+            if (out.size() == out.capacity() && out.size() >= reserveFrom)
+                out.reserve(out.size() + 1 + f.tokensToSemicolon());  // t, and what follows it
             out.push_back(t);
         }
     }
@@ -335,9 +375,8 @@ private:
         const SourceFile& file = read(target, display, where);
         Dictionary included(d.path(), &file, 1, sources_);
         // Macros in the included file see what was defined before the #include.
-        const std::vector<Token> tokens = tokenize(file);
-        std::size_t pos = 0;
-        Frame inner{tokens, pos, file, f.depth + 1};
+        spendFileTokens(file);
+        Frame inner(file, f.depth + 1);
         scopes_.push_back(&d);
         parseBody(included, inner, false, 0, nesting);
         scopes_.pop_back();
@@ -355,17 +394,24 @@ private:
     std::size_t includes_ = 0;     // #include directives read so far (maxIncludes)
     std::uintmax_t bytes_ = 0;     // bytes of the files read so far (maxParseBytes)
     std::size_t macroTokens_ = 0;  // tokens added by $macros so far (maxMacroTokens)
+    std::size_t tokens_ = 0;       // tokens of the files read so far (maxParseTokens)
 };
 
 }  // namespace
 
 Dictionary parseFile(const fs::path& caseDir, const std::string& relativePath, const std::string& name) {
-    auto sources = std::make_shared<SourceSet>();
-    Parser parser(sources, caseDir);
-    const SourceFile& file = parser.readCaseFile(caseDir, relativePath);
-    Dictionary d(name, &file, 1, sources);
-    parser.parseFileInto(d, file, 0);
-    return d;
+    try {
+        auto sources = std::make_shared<SourceSet>();
+        Parser parser(sources, caseDir);
+        const SourceFile& file = parser.readCaseFile(caseDir, relativePath);
+        Dictionary d(name, &file, 1, sources);
+        parser.parseFileInto(d, file, 0);
+        return d;
+    } catch (const std::bad_alloc&) {
+        // What was built is freed by now, so that the message can be made.
+        throw InputError({relativePath, 0, 0, ""}, "out of memory while reading " + quoteInput(relativePath) +
+                                                       " (with its #includes)");
+    }
 }
 
 Dictionary parseString(std::string text, const std::string& displayName, const std::string& name,

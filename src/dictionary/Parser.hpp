@@ -22,6 +22,11 @@ inline constexpr int maxIncludeDepth = 32;
 inline constexpr std::size_t maxIncludes = 1024;
 // Bytes of all the files read for one parse (the file and its includes), as for one input file.
 inline constexpr std::size_t maxParseBytes = std::size_t{512} << 20;
+// Tokens of all the files read for one parse (the file and its includes), counted before each file is parsed.
+// 64 Mi tokens: a database of 300 modes (50 bodies, coupled) has 2 x 300 x 300 numbers per frequency, so that
+// 350 frequencies fit (about 63 million tokens, a file of some 700 MB: over the 512 MB file limit first); at
+// about 40 bytes a token kept, the tokens of the largest parse take under 3 GB.
+inline constexpr std::size_t maxParseTokens = std::size_t{64} << 20;
 // Tokens that $macro substitution and dictionary copies add in one parse (`l1 ($l0 $l0); l2 ($l1 $l1); ...`
 // doubles at every line).
 inline constexpr std::size_t maxMacroTokens = 1000000;

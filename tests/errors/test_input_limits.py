@@ -153,6 +153,20 @@ def _():
     return Attack(f, tb.Loc(B, lines(tb.BODIES)), found=["constant/sparse", "512 MB"], setup=setup)
 
 
+# ---- tokens --------------------------------------------------------------------------------------------------
+
+MAX_PARSE_TOKENS = 64 << 20
+
+
+@attack("an #included file that takes the parse just over 64 Mi tokens")
+def _():
+    # 64 lines of 2^20 words (2 bytes each): with `x (` and the bodies' own tokens, just over the limit. The
+    # tokens are counted before the file is parsed: refused in one fast pass, without building anything.
+    f = with_bodies_tail('#include "big"\n')
+    f["constant/big"] = "x (\n" + ("a " * (1 << 20) + "\n") * 64 + ");\n"
+    return Attack(f, re.compile(r"constant/big:6[45]: "), found=[str(MAX_PARSE_TOKENS), "tokens"], seconds=4.0)
+
+
 # ---- case files linked outside the case --------------------------------------------------------------------
 # Every case input follows the rule of #include: a symbolic link is followed only when it resolves inside the
 # case, so that a case cannot make oFreq read (and quote in a message) a file elsewhere on the machine.
@@ -383,6 +397,38 @@ class Runner(tb.Suite):
                 reasons.append("%s differs from the reference case's" % q)
         self.result(name, reasons, err if reasons else None)
 
+    def memory(self, name, limit_factor):
+        """A 20 MB number list (10 million tokens, the reviewer's finding 6: 1.07 GB on the base) must be parsed
+        within limit_factor times the file's size of peak resident memory (this run's own ru_maxrss), and, with
+        the address space limited below what it needs, give "out of memory while reading" the file."""
+        files = with_bodies_tail("junk (" + "1 " * 10_000_000 + ");\n")
+        size = len(files[B])
+        case = os.path.join(self.newdir(name), "case")
+        tb.write_case(case, files)
+        p = subprocess.Popen([self.ofreq, "-case", case], cwd=self.tmp, stdout=subprocess.DEVNULL,
+                             stderr=subprocess.PIPE)
+        err = p.stderr.read().decode("utf-8", "replace")
+        _, status, usage = os.wait4(p.pid, 0)
+        rc = os.waitstatus_to_exitcode(status)
+        peak = usage.ru_maxrss * 1024  # kilobytes on Linux
+        reasons = [] if rc == 1 else ["exit status %s, expected 1 (junk is no body)" % rc]
+        if peak > limit_factor * size:
+            reasons.append("peak resident memory %.0f MB, %.1f times the %.0f MB file (limit %d times)" %
+                           (peak / 1e6, peak / size, size / 1e6, limit_factor))
+        self.result(name + " (%.1f times the file)" % (peak / size), reasons, err if reasons else None)
+
+        def small_address_space():
+            resource.setrlimit(resource.RLIMIT_AS, (256 << 20, 256 << 20))
+        p = subprocess.run([self.ofreq, "-case", case], cwd=self.tmp, stdout=subprocess.DEVNULL,
+                           stderr=subprocess.PIPE, preexec_fn=small_address_space)
+        err = p.stderr.decode("utf-8", "replace")
+        reasons = [] if p.returncode == 1 else ["exit status %s, expected 1" % p.returncode]
+        if "out of memory while reading constant/bodies" not in err:
+            reasons.append("the message does not say 'out of memory while reading constant/bodies'")
+        if len(tb.error_lines(err)) != 1:
+            reasons.append("%d error lines on stderr, expected exactly one" % len(tb.error_lines(err)))
+        self.result("the same file in a 256 MB address space: out of memory, naming the file", reasons, err)
+
     def linked_inside(self, name, reference):
         """The base case with every input file a symbolic link to a file elsewhere inside the case (relative and
         absolute links, one through a linked folder), run through a link to the case folder, writes the
@@ -449,6 +495,9 @@ def main() -> int:
             s.bad("line ends: an error in a CR-only file names its line", files,
                   tb.Expect(tb.Loc(B, line, "float/mass"), found=["heavy"]))
             s.linked_inside("links: case files linked inside the case, through a linked case folder, are read", ref)
+        if not args.only or "memory" in args.only:
+            if os.environ.get("ASAN_OPTIONS") is None and "sanitize" not in s.ofreq:
+                s.memory("memory: a 20 MB list of 10 million numbers", 25)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     return tb.summary(t0, s.passed, len(s.failed))
