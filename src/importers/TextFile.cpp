@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <new>
 
 #include "core/RegularFile.hpp"
 #include "core/Text.hpp"
@@ -19,8 +20,14 @@ bool parseNumber(std::string_view f, double& value) {
 }
 
 TextFile::TextFile(const std::filesystem::path& path, std::string displayName) : name_(std::move(displayName)) {
-    text_ = readRegularFile(path, name_, {name_, 0, 0, ""});
-    lines_ = splitLines(text_);
+    try {
+        text_ = readRegularFile(path, name_, {name_, 0, 0, ""});
+        lines_ = splitLines(text_);
+    } catch (const std::bad_alloc&) {
+        text_.clear();
+        text_.shrink_to_fit();  // room for the message
+        throw InputError({name_, 0, 0, ""}, "out of memory while reading " + quoteInput(name_));
+    }
 }
 
 std::vector<std::string_view> splitLines(std::string_view text) {

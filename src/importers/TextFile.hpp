@@ -14,8 +14,8 @@ namespace ofreq::import {
 class TextFile {
 public:
     // Throws InputError when the file cannot be read: ofreq::readRegularFile's "cannot find the file", "is not a
-    // regular file", "is larger than the N MB limit". Messages that show a field or a line quote it with
-    // ofreq::quoteInput (escaped, at most 80 characters).
+    // regular file", "is larger than the N MB limit", and "out of memory while reading X". Messages that show a
+    // field or a line quote it with ofreq::quoteInput (escaped, at most 80 characters).
     TextFile(const std::filesystem::path& path, std::string displayName);
 
     const std::string& name() const { return name_; }
