@@ -7,7 +7,8 @@ lone-CR (old Mac) line ends are accepted, and line numbers in messages are the e
 For each text input of a complete run (WAMIT: the tanker's .1 .3 .hst .cfg .frc .out and the RM3 form-1 .frc
 with its .mmx; NEMOH: Nemoh.cal, Mechanics/*.dat, results/*.tec; AQWA: the .LIS), two variants of that one file
 (a byte-order mark with CRLF line ends; CR-only line ends) must import to exactly the bytes the plain run writes.
-Then a damaged number in a CR-only file must be reported at its own line. The last line is `N passed, M failed`.
+Then a damaged number in a CR-only file must be reported at its own line, and running out of memory while
+reading a file must name it. The last line is `N passed, M failed`.
 """
 import argparse
 import os
@@ -136,6 +137,30 @@ def main():
             if expected not in err:
                 problems.append("the message lacks %r" % expected)
             result("%s with %s: a damaged number at line %d is reported there" % (rel, vname, line_no), problems, err)
+    # Running out of memory while reading a text file names it (a 200 MB .1 in a 150 MB address space; not
+    # under sanitizers, which reserve terabytes of shadow memory).
+    if "ASAN_OPTIONS" not in os.environ:
+        def small_address_space():
+            import resource
+            resource.setrlimit(resource.RLIMIT_AS, (150 << 20, 150 << 20))
+
+        def huge(run):
+            with open(os.path.join(run, "tanker.1"), "ab") as f:
+                f.write(b"x" * (200 << 20))
+        base = os.path.join(a.work, "outOfMemory")
+        shutil.rmtree(base, ignore_errors=True)
+        os.makedirs(os.path.join(base, "case"))
+        fz.seed_wamit(os.path.join(base, "run"))
+        huge(os.path.join(base, "run"))
+        r = subprocess.run([os.path.join(a.bin, "wamitToOFreq"), "-case", "case", "run/tanker"], cwd=base,
+                           capture_output=True, preexec_fn=small_address_space)
+        err = r.stderr.decode("utf-8", "replace").strip()
+        expected = "run/tanker.1: out of memory while reading run/tanker.1"
+        problems = [] if r.returncode == 1 else ["exit status %d, expected 1" % r.returncode]
+        if expected not in err:
+            problems.append("the message lacks %r" % expected)
+        result("a 200 MB tanker.1 in a 150 MB address space: out of memory, naming the file", problems, err)
+        shutil.rmtree(base, ignore_errors=True)
     print("%d passed, %d failed" % (passed, failed))
     return 1 if failed else 0
 
