@@ -153,6 +153,59 @@ def _():
     return Attack(f, tb.Loc(B, lines(tb.BODIES)), found=["constant/sparse", "512 MB"], setup=setup)
 
 
+# ---- tokens --------------------------------------------------------------------------------------------------
+
+MAX_PARSE_TOKENS = 64 << 20
+
+
+@attack("an #included file that takes the parse just over 64 Mi tokens")
+def _():
+    # 64 lines of 2^20 words (2 bytes each): with `x (` and the bodies' own tokens, just over the limit. The
+    # tokens are counted before the file is parsed: refused in one fast pass, without building anything.
+    f = with_bodies_tail('#include "big"\n')
+    f["constant/big"] = "x (\n" + ("a " * (1 << 20) + "\n") * 64 + ");\n"
+    return Attack(f, re.compile(r"constant/big:6[45]: "), found=[str(MAX_PARSE_TOKENS), "tokens"], seconds=4.0)
+
+
+# ---- case files linked outside the case --------------------------------------------------------------------
+# Every case input follows the rule of #include: a symbolic link is followed only when it resolves inside the
+# case, so that a case cannot make oFreq read (and quote in a message) a file elsewhere on the machine.
+
+SECRET = "secretKey TOP-SECRET-4242\n"
+
+
+def link_outside(rel, directory=False):
+    """Replaces rel (a file, or with directory=True the folder holding it) by a symbolic link to a copy outside
+    the case whose file rel holds SECRET."""
+    def setup(case):
+        outside = os.path.join(os.path.dirname(case), "outside")
+        inner = os.path.dirname(rel) if directory else rel
+        p = os.path.join(case, inner)
+        if directory:
+            shutil.copytree(p, os.path.join(outside, inner))
+            shutil.rmtree(p)
+            target = os.path.join(outside, inner)
+            with open(os.path.join(outside, rel), "w") as fh:
+                fh.write(SECRET)
+        else:
+            os.makedirs(outside, exist_ok=True)
+            target = os.path.join(outside, os.path.basename(rel))
+            with open(target, "w") as fh:
+                fh.write(SECRET)
+            os.remove(p)
+        os.symlink(target, p)
+    return setup
+
+
+for _rel in list(tb.BASE):
+    attack("%s is a symbolic link to a file outside the case" % _rel)(
+        lambda rel=_rel: Attack(tb.base(), tb.Loc(rel), found=["symbolic link", "outside the case"],
+                                absent=["TOP-SECRET", "secretKey"], setup=link_outside(rel)))
+
+attack("constant/hydroData is a symbolic link to a folder outside the case")(
+    lambda: Attack(tb.base(), tb.Loc("constant/hydroData/float"), found=["constant/hydroData", "outside the case"],
+                   absent=["TOP-SECRET", "secretKey"], setup=link_outside("constant/hydroData/float", True)))
+
 # ---- the top-level file --------------------------------------------------------------------------------------
 
 def replace_bodies(make):
@@ -170,12 +223,14 @@ def _():
 
 @attack("constant/bodies is /dev/zero")
 def _():
-    return Attack(tb.base(), tb.Loc(B), found=["device"], setup=replace_bodies(lambda p: os.symlink("/dev/zero", p)))
+    # a link to a device outside the case is refused as outside; a device inside it as not a regular file
+    return Attack(tb.base(), tb.Loc(B), found=[re.compile("device|outside the case")],
+                  setup=replace_bodies(lambda p: os.symlink("/dev/zero", p)))
 
 
 @attack("constant/bodies is /dev/urandom")
 def _():
-    return Attack(tb.base(), tb.Loc(B), found=["device"],
+    return Attack(tb.base(), tb.Loc(B), found=[re.compile("device|outside the case")],
                   setup=replace_bodies(lambda p: os.symlink("/dev/urandom", p)))
 
 
@@ -281,9 +336,9 @@ class Runner(tb.Suite):
         try:
             p = subprocess.run([self.ofreq, "-case", case], cwd=self.tmp, stdout=subprocess.PIPE,
                                stderr=subprocess.PIPE, timeout=30)
-            rc, raw = p.returncode, p.stderr
+            rc, raw, out = p.returncode, p.stderr, p.stdout.decode("utf-8", "replace")
         except subprocess.TimeoutExpired:
-            rc, raw = None, b"timeout after 30 s"
+            rc, raw, out = None, b"timeout after 30 s", ""
         now = resource.getrusage(resource.RUSAGE_CHILDREN)
         seconds = (now.ru_utime - used.ru_utime) + (now.ru_stime - used.ru_stime)
         err = raw.decode("utf-8", "replace")
@@ -306,7 +361,7 @@ class Runner(tb.Suite):
             if not tb.has(err, f):
                 reasons.append("does not show %s" % tb.show(f))
         for f in a.absent:
-            if f in err:
+            if f in err or f in out:
                 reasons.append("shows %r" % f)
         if not printable_ascii(raw):
             reasons.append("prints raw bytes")
@@ -328,15 +383,70 @@ class Runner(tb.Suite):
             os.makedirs(os.path.dirname(p), exist_ok=True)
             with open(p, "wb") as fh:
                 fh.write(text.encode("latin-1"))
-        rc, out, err = tb.run([self.ofreq, "-case", case], cwd=self.tmp)
+        self.runs_as(name, case, case, reference)
+
+    def runs_as(self, name, run, case, reference):
+        """oFreq -case run (case, or a link to it) must exit 0 and write the reference's bytes."""
+        rc, out, err = tb.run([self.ofreq, "-case", run], cwd=self.tmp)
         reasons = [] if rc == 0 else ["exit status %s, expected 0" % rc]
         for q in ("0.2/motion", "0.6/acceleration", "postProcessing/motion/spar.dat"):
             a, b = os.path.join(case, q), os.path.join(reference, q)
             if not os.path.exists(a):
                 reasons.append("no %s" % q)
             elif open(a, "rb").read() != open(b, "rb").read():
-                reasons.append("%s differs from the LF case's" % q)
+                reasons.append("%s differs from the reference case's" % q)
         self.result(name, reasons, err if reasons else None)
+
+    def memory(self, name, limit_factor):
+        """A 20 MB number list (10 million tokens, the reviewer's finding 6: 1.07 GB on the base) must be parsed
+        within limit_factor times the file's size of peak resident memory (this run's own ru_maxrss), and, with
+        the address space limited below what it needs, give "out of memory while reading" the file."""
+        files = with_bodies_tail("junk (" + "1 " * 10_000_000 + ");\n")
+        size = len(files[B])
+        case = os.path.join(self.newdir(name), "case")
+        tb.write_case(case, files)
+        p = subprocess.Popen([self.ofreq, "-case", case], cwd=self.tmp, stdout=subprocess.DEVNULL,
+                             stderr=subprocess.PIPE)
+        err = p.stderr.read().decode("utf-8", "replace")
+        _, status, usage = os.wait4(p.pid, 0)
+        rc = os.waitstatus_to_exitcode(status)
+        peak = usage.ru_maxrss * 1024  # kilobytes on Linux
+        reasons = [] if rc == 1 else ["exit status %s, expected 1 (junk is no body)" % rc]
+        if peak > limit_factor * size:
+            reasons.append("peak resident memory %.0f MB, %.1f times the %.0f MB file (limit %d times)" %
+                           (peak / 1e6, peak / size, size / 1e6, limit_factor))
+        self.result(name + " (%.1f times the file)" % (peak / size), reasons, err if reasons else None)
+
+        def small_address_space():
+            resource.setrlimit(resource.RLIMIT_AS, (256 << 20, 256 << 20))
+        p = subprocess.run([self.ofreq, "-case", case], cwd=self.tmp, stdout=subprocess.DEVNULL,
+                           stderr=subprocess.PIPE, preexec_fn=small_address_space)
+        err = p.stderr.decode("utf-8", "replace")
+        reasons = [] if p.returncode == 1 else ["exit status %s, expected 1" % p.returncode]
+        if "out of memory while reading constant/bodies" not in err:
+            reasons.append("the message does not say 'out of memory while reading constant/bodies'")
+        if len(tb.error_lines(err)) != 1:
+            reasons.append("%d error lines on stderr, expected exactly one" % len(tb.error_lines(err)))
+        self.result("the same file in a 256 MB address space: out of memory, naming the file", reasons, err)
+
+    def linked_inside(self, name, reference):
+        """The base case with every input file a symbolic link to a file elsewhere inside the case (relative and
+        absolute links, one through a linked folder), run through a link to the case folder, writes the
+        reference's bytes."""
+        holder = self.newdir(name)
+        case = os.path.join(holder, "case")
+        tb.write_case(case, tb.BASE)
+        store = os.path.join(case, "store")
+        os.makedirs(store)
+        for k, rel in enumerate(sorted(tb.BASE)):
+            p = os.path.join(case, rel)
+            kept = os.path.join(store, rel.replace("/", "_"))
+            os.rename(p, kept)
+            os.symlink(kept if k % 2 else os.path.relpath(kept, os.path.dirname(p)), p)
+        os.rename(os.path.join(case, "constant", "hydroData"), os.path.join(store, "hydroData"))
+        os.symlink(os.path.join("..", "store", "hydroData"), os.path.join(case, "constant", "hydroData"))
+        os.symlink(case, os.path.join(holder, "link"))
+        self.runs_as(name, os.path.join(holder, "link"), case, reference)
 
 
 def snapshot(root):
@@ -384,6 +494,10 @@ def main() -> int:
             files[B] = files[B].replace("\n", "\r")
             s.bad("line ends: an error in a CR-only file names its line", files,
                   tb.Expect(tb.Loc(B, line, "float/mass"), found=["heavy"]))
+            s.linked_inside("links: case files linked inside the case, through a linked case folder, are read", ref)
+        if not args.only or "memory" in args.only:
+            if os.environ.get("ASAN_OPTIONS") is None and "sanitize" not in s.ofreq:
+                s.memory("memory: a 20 MB list of 10 million numbers", 25)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     return tb.summary(t0, s.passed, len(s.failed))
