@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <iostream>
 #include <stdexcept>
 #include <utility>
@@ -304,8 +305,68 @@ std::vector<std::string> declareSymmetry(ImportedCase& c, HydroSymmetry symmetry
     return log;
 }
 
+namespace {
+
+// Throws when m has a non-finite entry; entry names the matrix ("frequency 3" or ""), the message its (row col).
+template <class M>
+void requireFinite(const M& m, const std::string& file, const std::string& keyword, const std::string& entry) {
+    for (Eigen::Index i = 0; i < m.rows(); ++i)
+        for (Eigen::Index j = 0; j < m.cols(); ++j)
+            if (!std::isfinite(std::abs(m(i, j))))
+                throw InputError({file, 0, 0, keyword},
+                                 "the import converted entry (" + std::to_string(i + 1) + " " + std::to_string(j + 1) +
+                                     ")" + (entry.empty() ? "" : " of " + entry) +
+                                     " to a non-finite number, expected " +
+                                     "a finite one (nothing was written: check the BEM files and -rho, -g, -ulen)");
+}
+
+void requireFinite(const std::vector<double>& v, const std::string& file, const std::string& keyword) {
+    requireFinite(Eigen::Map<const VectorX>(v.data(), static_cast<Eigen::Index>(v.size())), file, keyword, "");
+}
+
+template <class M>
+void requireFinite(const std::vector<M>& ms, const std::string& file, const std::string& keyword, const char* each) {
+    for (std::size_t k = 0; k < ms.size(); ++k)
+        requireFinite(ms[k], file, keyword, std::string(each) + " " + std::to_string(k + 1));
+}
+
+}  // namespace
+
+void checkFiniteImport(const ImportedCase& c) {
+    for (const HydroDatabase& db : c.databases) {
+        const std::string file = "constant/hydroData/" + db.name;
+        requireFinite(db.frequencies, file, "frequencies");
+        requireFinite(db.directions, file, "directions");
+        requireFinite(db.referencePoint, file, "referencePoint", "");
+        requireFinite(db.hydrostaticStiffness, file, "hydrostaticStiffness", "");
+        requireFinite(db.addedMass, file, "addedMass", "frequency");
+        requireFinite(db.damping, file, "damping", "frequency");
+        requireFinite(db.addedMassZero, file, "addedMassZero", "");
+        requireFinite(db.addedMassInfinite, file, "addedMassInfinite", "");
+        requireFinite(db.excitation, file, "excitation", "direction");
+        for (const HydroCrossBlock& x : db.crossBody) {
+            const std::string at = "crossBody/" + x.otherName + "/";
+            requireFinite(x.addedMass, file, at + "addedMass", "frequency");
+            requireFinite(x.damping, file, at + "damping", "frequency");
+            requireFinite(x.stiffness, file, at + "stiffness", "");
+            requireFinite(x.addedMassZero, file, at + "addedMassZero", "");
+            requireFinite(x.addedMassInfinite, file, at + "addedMassInfinite", "");
+        }
+    }
+    for (const ImportedBody& b : c.bodies) {
+        requireFinite(Eigen::Matrix<double, 1, 1>::Constant(b.mass), "constant/bodies", b.name + "/mass", "");
+        requireFinite(b.inertia, "constant/bodies", b.name + "/inertia", "");
+        requireFinite(b.centreOfMass, "constant/bodies", b.name + "/centreOfMass", "");
+        requireFinite(b.referencePoint, "constant/bodies", b.name + "/referencePoint", "");
+    }
+    for (const ImportedForce& f : c.forces)
+        for (const auto& [order, m] : f.orders)
+            requireFinite(m, "constant/forces", f.name + "/order" + std::to_string(order), "");
+}
+
 std::vector<std::string> writeImportedCase(const fs::path& caseDir, const ImportedCase& c, const std::string& header,
                                            const WriteLog& log) {
+    checkFiniteImport(c);
     std::vector<OutputTarget> files;  // one file each, made when the transaction writes it
     for (const HydroDatabase& db : c.databases)
         files.push_back({"constant/hydroData/" + db.name, {{"", [&db] { return hydroDataText(db); }}}});

@@ -66,10 +66,15 @@ HydroSymmetry parseSymmetryOption(const std::string& value);
 // what was declared, and the warning of symmetryWarning when the data contradict it.
 std::vector<std::string> declareSymmetry(ImportedCase& c, HydroSymmetry symmetry);
 
+// The last guard before an import writes: every number of every database, body and force must be finite (an
+// importer checks its conversions where it knows the source file and line; this catches any it missed). Throws
+// InputError naming the file to be written, the keyword and the entry, e.g. constant/hydroData/body1/addedMass.
+void checkFiniteImport(const ImportedCase& c);
+
 // Writes everything into the case as one transaction (core/CaseTransaction.hpp: all or nothing, under the case's
 // lock, completing or removing what a dead writer left, which `log` reports; by default on standard output).
 // Returns the files written, relative to the case. system/controlDict is written (the starter) only when the case
-// has none: an importer never overwrites a controlDict.
+// has none: an importer never overwrites a controlDict. Calls checkFiniteImport first: nothing is written on inf.
 std::vector<std::string> writeImportedCase(const std::filesystem::path& caseDir, const ImportedCase& c,
                                            const std::string& header, const WriteLog& log = {});
 

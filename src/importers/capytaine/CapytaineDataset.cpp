@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <tuple>
 
 #include "core/RegularFile.hpp"
 #include "core/Text.hpp"
@@ -387,6 +388,10 @@ CapytaineDataset readCapytaineDataset(const NetcdfFile& file) {
 
     ds.rho = scalar(r, "rho", false);
     ds.g = scalar(r, "g", false);
+    for (const auto& [name, value, what] : {std::tuple{"rho", ds.rho, "water density (kg/m^3)"},
+                                            std::tuple{"g", ds.g, "gravitational acceleration (m/s^2)"}})
+        if (value && !(*value > 0))
+            file.fail(name, "found " + formatNumber(*value, 17) + ", expected a positive " + what);
     ds.waterDepth = scalar(r, "water_depth", true);
     if (ds.waterDepth && !(*ds.waterDepth > 0))
         file.fail("water_depth",

@@ -178,7 +178,14 @@ ImportResult convertCapytaineDataset(const CapytaineDataset& ds, const ImportOpt
 
     // The grids in oFreq's units.
     std::vector<double> degrees;
-    for (double r : ds.waveDirection) degrees.push_back(radiansToDegrees(r));
+    for (double r : ds.waveDirection) {
+        degrees.push_back(radiansToDegrees(r));
+        if (!std::isfinite(degrees.back()))
+            throw InputError({ds.file, 0, 0, "wave_direction"},
+                             "found the direction " + formatNumber(r, 17) + " rad, which is " +
+                                 formatNumber(degrees.back(), 17) + " in degrees, expected a direction giving " +
+                                 "finite directions of constant/hydroData");
+    }
 
     log.push_back("Capytaine " + (ds.version.empty() ? std::string("(version not recorded)") : ds.version) +
                   " dataset, " + ds.format + ", " + std::to_string(ds.dofNames.size()) + " DOFs, " +
@@ -314,6 +321,13 @@ ImportResult convertCapytaineDataset(const CapytaineDataset& ds, const ImportOpt
                                  e.what() + std::string(" ([[m I, -m S(r)], [m S(r), J]] about the reference point; "
                                                         "use -hydroOnly to skip it)"));
             }
+            if (!std::isfinite(split.mass) || !split.centreOfMass.allFinite() || !split.inertia.allFinite())
+                throw InputError({ds.file, 0, 0, "inertia_matrix"},
+                                 "found the block of body " + names[b] + " (largest entry " +
+                                     formatNumber(block(m, me, me).cwiseAbs().maxCoeff(), 10) +
+                                     "), whose mass, centre of mass or inertia about it is not finite, expected " +
+                                     "finite mass, centreOfMass and inertia of constant/bodies (use -hydroOnly to " +
+                                     "skip it)");
             ImportedBody body;
             body.name = names[b];
             body.hydroBody = names[b];

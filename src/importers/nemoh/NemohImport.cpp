@@ -379,8 +379,13 @@ NemohImport importNemoh(const fs::path& dir, const std::string& dirLabel, const 
                     if (amp < 0)
                         excFile.fail(exc.zones[d].rowLines[r],
                                      "found the amplitude " + num(amp) + ", expected |F| >= 0");
-                    e(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
-                        excitationToOFreq(amp, angle, k, cal.xEff, cal.yEff, calDirs[d]);
+                    const Complex x = excitationToOFreq(amp, angle, k, cal.xEff, cal.yEff, calDirs[d]);
+                    if (!std::isfinite(x.real()) || !std::isfinite(x.imag()))
+                        excFile.fail(exc.zones[d].rowLines[r],
+                                     "found the amplitude " + num(amp) + " and phase " + num(angle) + " of " +
+                                         names[b] + "'s DOF " + std::to_string(i + 1) + ", which give a " +
+                                         "non-finite excitation in oFreq's convention, expected a finite one");
+                    e(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = x;
                 }
             }
             db.excitation.push_back(std::move(e));
@@ -460,6 +465,11 @@ NemohImport importNemoh(const fs::path& dir, const std::string& dirLabel, const 
                 f.fail(m.rowLines[static_cast<std::size_t>(r0)],
                        std::string("found ") + e.what() + ", expected a rigid-body mass matrix");
             }
+            if (!std::isfinite(body.mass) || !body.centreOfMass.allFinite() || !body.inertia.allFinite())
+                f.fail(m.rowLines[static_cast<std::size_t>(r0)],
+                       "found " + names[b] + "'s block (largest entry " + num(m6.cwiseAbs().maxCoeff()) +
+                           "), whose mass, centre of mass or inertia about it is not finite, expected finite mass, " +
+                           "centreOfMass and inertia of constant/bodies");
             body.name = names[b];
             body.referencePoint = refs[b];
             if (cal.bodies[b].dofs.size() < 6) body.dofs = cal.bodies[b].dofs;

@@ -1,5 +1,8 @@
 #include "importers/wamit/BodySplit.hpp"
 
+#include <cmath>
+
+#include "core/Text.hpp"
 #include "importers/wamit/NumberText.hpp"
 
 namespace ofreq::wamit {
@@ -19,7 +22,73 @@ std::string vec(const Vector3& v) {
     return "(" + exactNumber(v.x()) + " " + exactNumber(v.y()) + " " + exactNumber(v.z()) + ")";
 }
 
+// The error for a value whose SI conversion is not finite: line is 1 + the 0-based line, field the column.
+[[noreturn]] void notFinite(const import::TextFile& f, std::size_t line, std::size_t field, const std::string& what,
+                            const std::string& factorText, double factor, double si, const std::string& keyword,
+                            const BodyLayout& layout, int mode) {
+    f.fail(line - 1, "found " + what + " " + quoteInput(f.fields(line - 1)[field]) + ", which times " + factorText +
+                         " (" + exactNumber(factor) + ") is " + exactNumber(si) + " in SI units, expected a value " +
+                         "giving a finite " + keyword + " of body " +
+                         layout.names[static_cast<std::size_t>(bodyOfMode(mode))] +
+                         " (check the value, -rho, -g "
+                         "and -ulen)");
+}
+
+std::string exponentText(const char* base, int k) {
+    return std::string(base) + " ULEN^" + std::to_string(k);
+}
+
 }  // namespace
+
+void checkFiniteInSI(const import::TextFile& f1, const RadiationData& radiation, const import::TextFile& f3,
+                     const ExcitationData& excitation, const import::TextFile& fh, const HydrostaticData& hydrostatics,
+                     const FrequencyGrid& grid, const Scales& s, const BodyLayout& layout) {
+    const int n = radiation.modes;
+    const auto at = [n](int i, int j) { return static_cast<std::size_t>(i - 1) * n + (j - 1); };
+    const auto radiationBlock = [&](const RadiationBlock& r, double omega, const char* aName) {
+        for (int i = 1; i <= n; ++i)
+            for (int j = 1; j <= n; ++j) {
+                const std::size_t line = r.lines[at(i, j)];
+                if (!line) continue;
+                const double fa = addedMassFactor(s, i, j), a = r.abar(i - 1, j - 1) * fa;
+                if (!std::isfinite(a))
+                    notFinite(f1, line, 3, "Abar(" + std::to_string(i) + "," + std::to_string(j) + ")",
+                              exponentText("rho", addedMassExponent(i, j)), fa, a, aName, layout, i);
+                if (omega <= 0) continue;
+                const double fb = dampingFactor(s, i, j, omega), b = r.bbar(i - 1, j - 1) * fb;
+                if (!std::isfinite(b))
+                    notFinite(f1, line, 4, "Bbar(" + std::to_string(i) + "," + std::to_string(j) + ")",
+                              exponentText("rho omega", addedMassExponent(i, j)), fb, b, "damping", layout, i);
+            }
+    };
+    for (std::size_t k = 0; k < grid.omega.size(); ++k)
+        radiationBlock(radiation.blocks[grid.radiationBlock[k]], grid.omega[k], "addedMass");
+    if (grid.zeroLimit >= 0)
+        radiationBlock(radiation.limits[static_cast<std::size_t>(grid.zeroLimit)], 0, "addedMassZero");
+    if (grid.infiniteLimit >= 0)
+        radiationBlock(radiation.limits[static_cast<std::size_t>(grid.infiniteLimit)], 0, "addedMassInfinite");
+    for (const ExcitationBlock& b : excitation.blocks)
+        for (std::size_t h = 0; h < b.xbar.size(); ++h)
+            for (int i = 1; i <= n; ++i) {
+                const std::size_t line = b.lines[h][static_cast<std::size_t>(i - 1)];
+                if (!line) continue;
+                const double fx = excitationFactor(s, i);
+                const Complex x = b.xbar[h](i - 1) * fx;
+                for (const auto& [part, value, field] : {std::tuple{"Re", x.real(), 5}, std::tuple{"Im", x.imag(), 6}})
+                    if (!std::isfinite(value))
+                        notFinite(f3, line, static_cast<std::size_t>(field),
+                                  std::string(part) + "(X" + std::to_string(i) + ")",
+                                  exponentText("rho g", excitationExponent(i)), fx, value, "excitation", layout, i);
+            }
+    for (int i = 1; i <= n; ++i)
+        for (int j = 1; j <= n; ++j) {
+            const double fc = restoringFactor(s, i, j), c = hydrostatics.cbar(i - 1, j - 1) * fc;
+            if (!std::isfinite(c))
+                notFinite(fh, hydrostatics.lines[at(i, j)], 2,
+                          "Cbar(" + std::to_string(i) + "," + std::to_string(j) + ")",
+                          exponentText("rho g", restoringExponent(i, j)), fc, c, "hydrostaticStiffness", layout, i);
+        }
+}
 
 std::vector<HydroDatabase> splitIntoBodies(const RadiationData& radiation, const ExcitationData& excitation,
                                            const HydrostaticData& hydrostatics, const FrequencyGrid& grid,

@@ -21,6 +21,14 @@ struct BodyLayout {
 
 // Dimensional databases (rho, g, ULEN as in Nondimensional.hpp). metadata: lines common to every database;
 // each also gets its body number, modes and reference point.
+// Every entry of the .1, .3 and .hst times its factor (Nondimensional.hpp) must be finite in SI units: a huge but
+// finite Abar, Cbar or Xbar, or a huge rho or ULEN, overflows to inf. Throws InputError at the file and line of
+// the first that does, naming the value, its factor and the keyword of constant/hydroData it was going to.
+void checkFiniteInSI(const import::TextFile& radiationFile, const RadiationData& radiation,
+                     const import::TextFile& excitationFile, const ExcitationData& excitation,
+                     const import::TextFile& hydrostaticFile, const HydrostaticData& hydrostatics,
+                     const FrequencyGrid& grid, const Scales& scales, const BodyLayout& layout);
+
 std::vector<HydroDatabase> splitIntoBodies(const RadiationData& radiation, const ExcitationData& excitation,
                                            const HydrostaticData& hydrostatics, const FrequencyGrid& grid,
                                            const Scales& scales, const BodyLayout& layout,

@@ -86,6 +86,7 @@ ExcitationData readExcitationFile(const import::TextFile& f, const FrequencyColu
                                "modes of the first period and heading (line " +
                                std::to_string(nf.rows.front().line + 1) + ") (a truncated or damaged file?)");
             b.xbar.push_back(std::move(x));
+            b.lines.push_back(std::move(modeLines));
             ++h;
         }
         if (h != out.headings.size())

@@ -18,6 +18,7 @@ struct ExcitationBlock {
     std::string columnText;
     std::size_t firstLine = 0, lastLine = 0;
     std::vector<VectorXc> xbar;  // per heading (the order of ExcitationData::headings), N modes
+    std::vector<std::vector<std::size_t>> lines;  // per heading, per mode: 1 + its line, 0 if absent
 };
 
 struct ExcitationData {

@@ -29,6 +29,7 @@ HydrostaticData readHydrostaticFile(const import::TextFile& f, int modes, const 
                 f.fail(nf.rows.back().line, "found no (I,J) = (" + std::to_string(i) + "," + std::to_string(j) +
                                                 ") row, expected all " + std::to_string(modes * modes) +
                                                 " mode pairs of " + modesSource + " (a truncated file?)");
+    out.lines = std::move(lineOf);
     return out;
 }
 

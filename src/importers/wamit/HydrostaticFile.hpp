@@ -5,6 +5,7 @@
 // general (C46, C56).
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "core/Types.hpp"
 #include "importers/TextFile.hpp"
@@ -14,6 +15,7 @@ namespace ofreq::wamit {
 struct HydrostaticData {
     int headerLines = 0;
     MatrixX cbar;  // N x N, non-dimensional
+    std::vector<std::size_t> lines;  // N x N row-major: 1 + the line of (I,J)
 };
 
 HydrostaticData readHydrostaticFile(const import::TextFile& f, int modes, const std::string& modesSource);

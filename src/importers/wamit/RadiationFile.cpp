@@ -96,6 +96,7 @@ RadiationData readRadiationFile(const import::TextFile& f, const FrequencyColumn
             if (r.v.size() == 5) b.bbar(i - 1, j - 1) = r.v[4];
             b.lastLine = r.line;
         }
+        b.lines = mask;
         if (value > 0) {
             out.blocks.push_back(std::move(b));
             present.push_back(std::move(mask));

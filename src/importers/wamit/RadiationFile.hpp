@@ -19,6 +19,7 @@ struct RadiationBlock {
     std::string columnText;                   // its text, for messages
     std::size_t firstLine = 0, lastLine = 0;  // 0-based
     MatrixX abar, bbar;                       // N x N, non-dimensional, rows I (force), columns J (motion)
+    std::vector<std::size_t> lines;           // N x N row-major: 1 + the line of (I,J), 0 if absent
 };
 
 struct RadiationData {

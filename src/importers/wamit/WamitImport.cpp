@@ -320,6 +320,7 @@ ImportResult importWamit(const Options& o, std::ostream& log) {
     };
     if (fout) metadata.push_back("waterDepth " + (out.depth ? exactNumber(*out.depth) : std::string("infinite")));
     if (!skipped.empty()) metadata.push_back("skipped " + quoted(skipped));
+    checkFiniteInSI(f1, radiation, f3, excitation, fh, hydrostatics, grid, s, layout);
     result.imported.databases = splitIntoBodies(radiation, excitation, hydrostatics, grid, s, layout, metadata);
     for (int b = 0; b < nb; ++b) {
         const HydroDatabase& db = result.imported.databases[static_cast<std::size_t>(b)];

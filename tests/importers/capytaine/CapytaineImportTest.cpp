@@ -918,6 +918,33 @@ TEST(CapytaineBadInput, SubsetInertiaMatrixThatIsNotARigidBody) {
                        "J]] about the reference point; use -hydroOnly to skip it)");
 }
 
+// Finite in the file, not finite once converted (review finding 4): nothing may be written with inf in it.
+TEST(CapytaineBadInput, ValuesThatOverflowInTheConversion) {
+    Synthetic s;
+    s.direction = {0.0, 1e308};  // radians: 1e308 * 180 / pi overflows
+    expectCleanFailure("dir.nc", &s, "",
+                       "dir.nc: wave_direction: found the direction 1e+308 rad, which is inf in degrees, expected a "
+                       "direction giving finite directions of constant/hydroData");
+    Synthetic t;
+    // A rigid body (surge heave pitch), m = 1000, centre of mass 0.5 m below the reference point, J_yy = 1.7e308:
+    // the split symmetrises J, 0.5 (J_yy + J_yy), and 2 J_yy is past the largest double (1.797e308).
+    t.inertia = std::vector<double>{1000, 0, -500, 0, 1000, 0, -500, 0, 1.7e308};
+    expectCleanFailure("inertia.nc", &t, "",
+                       "inertia.nc: inertia_matrix: found the block of body inertia (largest entry 1.7e+308), whose "
+                       "mass, centre of mass or inertia about it is not finite, expected finite mass, centreOfMass and "
+                       "inertia of constant/bodies (use -hydroOnly to skip it)");
+}
+
+// rho and g of the dataset are positive (review finding 4: -1e308 was accepted silently).
+TEST(CapytaineBadInput, RhoAndGArePositive) {
+    Synthetic s;
+    s.rho = -1e308;
+    expectCleanFailure("rho.nc", &s, "", "rho.nc: rho: found -1e+308, expected a positive water density (kg/m^3)");
+    Synthetic t;
+    t.g = 0;
+    expectCleanFailure("g.nc", &t, "", "g.nc: g: found 0, expected a positive gravitational acceleration (m/s^2)");
+}
+
 TEST(CapytaineBadInput, CommandLine) {
     Synthetic s;
     expectCleanFailure("ok.nc", &s, "-referencePoint '(1 2)'",

@@ -134,6 +134,7 @@ struct Synthetic {
     std::set<std::string> omit;  // variables to leave out
     std::string nanIn;           // a variable to put one NaN into (its second value)
     std::optional<double> forwardSpeed;
+    double rho = 1025.0, g = 9.80665;
     std::string version = "3.0.0";
     std::vector<std::string> addedMassDims;  // override added_mass's dimensions (wrong-dimension tests)
 };
@@ -252,8 +253,8 @@ inline void writeSynthetic(const Synthetic& s, const std::filesystem::path& path
             b.doubles("rotation_center", {"body", "space_coordinate"}, x);
         }
     }
-    if (want("rho")) b.doubles("rho", {}, {1025.0});
-    if (want("g")) b.doubles("g", {}, {9.80665});
+    if (want("rho")) b.doubles("rho", {}, {s.rho});
+    if (want("g")) b.doubles("g", {}, {s.g});
     if (want("water_depth")) b.doubles("water_depth", {}, {INFINITY});
     if (s.forwardSpeed) b.doubles("forward_speed", {}, {*s.forwardSpeed});
     b.write(path, s.netcdf4);

@@ -1,10 +1,12 @@
 // The importers' shared pieces: the rigid-body split of a mass matrix and the native hydroData writer.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
 #include "assembly/MomentumMatrix.hpp"
+#include "core/Errors.hpp"
 #include "dictionary/Parser.hpp"
 #include "importers/ImportedCase.hpp"
 #include "importers/TextFile.hpp"
@@ -65,6 +67,52 @@ TEST(HydroDataText, ReadsBackExactly) {
     EXPECT_EQ(back.addedMassZero, db.addedMassZero);
     EXPECT_EQ(back.addedMassInfinite, db.addedMassInfinite);
     EXPECT_EQ(back.metadata.size(), 2u);
+}
+
+// The common writer's last guard (review finding 4): a non-finite number anywhere is an error naming the file to be
+// written, the keyword and the entry, and nothing is written.
+TEST(WriteImportedCase, RefusesANonFiniteNumberNamingTheKeywordAndEntry) {
+    HydroDatabase db;
+    db.name = "box";
+    db.dofs = {Dof::heave};
+    db.frequencies = {0.5, 1.0};
+    db.directions = {0};
+    db.hydrostaticStiffness = MatrixX::Constant(1, 1, 1);
+    db.addedMass = {MatrixX::Constant(1, 1, 2), MatrixX::Constant(1, 1, 3)};
+    db.damping = db.addedMass;
+    db.excitation = {MatrixXc::Constant(1, 2, Complex(1, 0))};
+    import::ImportedCase c;
+    c.databases = {db};
+    const auto dir = std::filesystem::temp_directory_path() / "ofreq-import-finite";
+    std::filesystem::remove_all(dir);
+    const auto expectRefused = [&](const import::ImportedCase& bad, const std::string& message) {
+        try {
+            import::writeImportedCase(dir, bad, "test", [](const std::string&){});
+            ADD_FAILURE() << "no error for " << message;
+        } catch (const InputError& e) {
+            EXPECT_EQ(std::string(e.what()), message);
+        }
+        EXPECT_FALSE(std::filesystem::exists(dir));
+    };
+    const std::string tail =
+        " to a non-finite number, expected a finite one (nothing was written: check the BEM "
+        "files and -rho, -g, -ulen)";
+    import::ImportedCase bad = c;
+    bad.databases[0].addedMass[1](0, 0) = HUGE_VAL;
+    expectRefused(bad, "constant/hydroData/box: addedMass: the import converted entry (1 1) of frequency 2" + tail);
+    bad = c;
+    bad.databases[0].excitation[0](0, 1) = Complex(0, -HUGE_VAL);
+    expectRefused(bad, "constant/hydroData/box: excitation: the import converted entry (1 2) of direction 1" + tail);
+    bad = c;
+    bad.databases[0].directions[0] = NAN;
+    expectRefused(bad, "constant/hydroData/box: directions: the import converted entry (1 1)" + tail);
+    bad = c;
+    import::ImportedBody body;
+    body.name = "box";
+    body.mass = 1;
+    body.inertia(2, 2) = HUGE_VAL;
+    bad.bodies = {body};
+    expectRefused(bad, "constant/bodies: box/inertia: the import converted entry (3 3)" + tail);
 }
 
 TEST(TextFile, ParsesFortranNumbersAndNamesTheLineOfABadField) {

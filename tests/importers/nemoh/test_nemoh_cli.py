@@ -165,6 +165,14 @@ def main():
         with open(os.path.join(d, kh), "w") as f:
             f.write("".join(" 0.1000000E+01" * 1 + " 0.0000000E+00" * 4 + "\n" for _ in range(5)))
         bad("a 5 x 5 Kh.dat for a 6-DOF body", r"run/Mechanics/Kh\.dat:5: found a 5 x 5 matrix, expected 6 x 6")
+        # Finite in the file, not once converted (review finding 4): 1e308 as the roll inertia about the reference
+        # point; I_G = J - m (|r|^2 I - r r^T) symmetrised, 0.5 (J + J^T), overflows. Nothing written.
+        d = broken()
+        edit(os.path.join(d, "Mechanics/Inertia.dat"), "-0.5000000E+03  0.0000000E+00  0.1125000E+04",
+             "-0.5000000E+03  0.0000000E+00  0.1000000E+309")
+        bad("1e308 in Inertia.dat (an inertia that overflows)",
+            r"run/Mechanics/Inertia\.dat:1: found \w+'s block \(largest entry 1e\+308\), whose mass, centre of mass "
+            r"or inertia about it is not finite, expected finite mass, centreOfMass and inertia of constant/bodies")
         d = broken("twoBodies")
         edit(os.path.join(d, "Mechanics/Inertia.dat"), " 0.1000000E+04  0.0000000E+00  0.0000000E+00  0.0000000E+00",
              " 0.1000000E+04  0.0000000E+00  0.0000000E+00  0.5000000E+03")
