@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 
@@ -59,8 +60,21 @@ const dict::Entry& required(const dict::Dictionary& d, const char* keyword, cons
                      "keyword " + std::string(keyword) + " is undefined in dictionary " + d.path() + " (" + hint + ")");
 }
 
+// m0 = Hs^2/16 (m^2) must be a positive normal number: an Hs below ~1e-154 m underflows it to 0 (every statistic
+// would be 0/0), one above ~1e154 m overflows it. `found` says what was given, `derived` how it gave this Hs.
+void requireFiniteM0(double hs, const dict::Entry& e, const std::string& found, const std::string& derived,
+                     const char* expected) {
+    const double m0 = hs * hs / 16;
+    if (!(m0 >= DBL_MIN) || !std::isfinite(m0))
+        throw InputError(e.location(), "found " + found + ", " + derived + "m0 = Hs^2/16 = " + num(m0) +
+                                           " m^2, expected " + expected + " whose m0 is a positive finite number");
+}
+
 double readHs(const dict::Dictionary& d, const std::string& hint) {
-    return dict::readPositive(required(d, "Hs", hint), "significant wave height Hs (m)");
+    const dict::Entry& e = required(d, "Hs", hint);
+    const double hs = dict::readPositive(e, "significant wave height Hs (m)");
+    requireFiniteM0(hs, e, "Hs " + std::string(e.tokens()[0].text), "whose ", "an Hs (about 1e-150 < Hs < 1e150 m)");
+    return hs;
 }
 
 // A sigma of the JONSWAP peak width, in (0, 1].
@@ -117,6 +131,16 @@ Spectrum readPiersonMoskowitz(const dict::Dictionary& d, std::vector<std::string
         g = dict::readPositive(*e, "gravitational acceleration g (m/s^2)");
     else
         notes.push_back(d.path() + ": g not given, using the default 9.81");
+    // The derived Hs = 0.21 U^2/g and omega_p = 0.877 g/U (Spectrum.hpp) must be finite and positive: the error
+    // is at windSpeed, the keyword that gave them.
+    const std::string found = "windSpeed " + std::string(wind->tokens()[0].text) + " m/s with g " + num(g) + " m/s^2";
+    const double hs = 0.21 * u * u / g;
+    requireFiniteM0(hs, *wind, found, "which gives Hs = 0.21 U^2/g = " + num(hs) + " m and ",
+                    "a wind speed giving a finite Hs");
+    const double omegaP = 0.877 * g / u;
+    if (!(omegaP >= DBL_MIN) || !std::isfinite(omegaP) || !std::isfinite(2 * pi / omegaP))
+        throw InputError(wind->location(), "found " + found + ", which gives omega_p = 0.877 g/U = " + num(omegaP) +
+                                               " rad/s, expected a wind speed giving a finite peak period Tp");
     return Spectrum::piersonMoskowitzFromWind(u, g);
 }
 
@@ -176,6 +200,14 @@ Spectrum readCustom(const dict::Dictionary& d) {
                                            " rows, expected at least two rows (omega S)");
     if (std::all_of(density.begin(), density.end(), [](double s) { return s == 0; }))
         throw InputError(e.location(), "found a table with S = 0 everywhere, expected some wave energy (m0 > 0)");
+    // m0 of the piecewise-linear table (Spectrum::custom's): it and Hs = 4 sqrt(m0) must be finite, m0 normal.
+    double m0 = 0;
+    for (std::size_t i = 1; i < omega.size(); ++i)
+        m0 += 0.5 * (omega[i] - omega[i - 1]) * (density[i] + density[i - 1]);
+    if (!(m0 >= DBL_MIN) || !std::isfinite(m0))
+        throw InputError(e.location(), "found a table whose m0 (the area under S) is " + num(m0) +
+                                           " m^2, which gives Hs " + num(4 * std::sqrt(m0)) +
+                                           " m, expected a finite, positive m0 and Hs");
     return Spectrum::custom(std::move(omega), std::move(density));
 }
 
@@ -199,6 +231,15 @@ SeaState readSeaState(const dict::Entry& entry, std::vector<std::string>& notes)
         }
         return readCustom(d);
     }();
+    // The largest density, at the peak omega_p: finite, else every response spectrum would be inf or nan (a tiny
+    // Tp with a large Hs: S(omega_p) = 5/16 Hs^2 / omega_p e^-1.25 for the Pierson-Moskowitz shape).
+    if (const double peak = spectrum(spectrum.peakFrequency()); !std::isfinite(peak)) {
+        SourceLocation where = d.location();
+        where.path.clear();
+        throw InputError(where, "found the sea state " + d.path() + " (" + spectrum.describe() +
+                                    "), whose spectral density at its peak is " + num(peak) +
+                                    " m^2 s/rad, expected Hs and period giving a finite spectrum");
+    }
     SeaState s{entry.keyword(), std::move(spectrum)};
     s.where = d.location();
     s.headingWhere = d.location();
@@ -244,6 +285,20 @@ std::vector<SeaState> readSeaStates(const dict::Dictionary& waves, std::vector<s
 std::vector<SeaState> readSeaStates(const dict::Dictionary& waves) {
     std::vector<std::string> notes;
     return readSeaStates(waves, notes);
+}
+
+double frequencyCoverage(const SeaState& s, double m0, const std::vector<double>& frequencies) {
+    const double hs = s.spectrum.significantWaveHeight();
+    if (!(m0 >= DBL_MIN) || !std::isfinite(m0)) {
+        SourceLocation where = s.where;
+        where.path.clear();
+        throw InputError(where, "found the sea state " + s.name + " (" + s.spectrum.describe() +
+                                    "), whose m0 over the " + "case's frequencies (" + num(frequencies.front()) +
+                                    " to " + num(frequencies.back()) + " rad/s) is " + num(m0) + " m^2 of its " +
+                                    num(hs * hs / 16) +
+                                    ", expected frequencies in system/controlDict that span its energy");
+    }
+    return m0 / (hs * hs / 16);
 }
 
 std::vector<double> directionWeights(const SeaState& s, const std::vector<double>& directions) {

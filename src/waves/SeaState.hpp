@@ -32,6 +32,11 @@ std::vector<SeaState> readSeaStates(const dict::Dictionary& waves);
 // zero elsewhere, normalised over the discrete directions. InputError at the heading when no direction matches
 // (long-crested) or none lies within 90 degrees (short-crested), and when two contributing directions are the
 // same direction modulo 360.
+// The fraction of the spectrum's m0 (Hs^2/16) that `m0` (its trapezoidal m0 over the case's frequencies, rad/s)
+// holds. InputError at the sea state when that m0 is 0, below the smallest normal double (every statistic would be
+// 0 or 0/0) or not finite: the case's frequencies miss the spectrum.
+double frequencyCoverage(const SeaState& s, double m0, const std::vector<double>& frequencies);
+
 std::vector<double> directionWeights(const SeaState& s, const std::vector<double>& directions);
 
 }  // namespace ofreq::waves

@@ -1319,6 +1319,38 @@ def _():
     return f, Expect(Loc(WAVES_F, 4, "storm/spectrum"), found=["Jonswap"])
 
 
+def sea(body: str) -> dict:
+    """The base case with statistics and one sea state `storm` of the given body lines (line 2 is `storm`)."""
+    f = with_output(base(), "statistics")
+    f[WAVES_F] = HEADER_TEMPLATE % "waves" + "storm\n{\n" + body + "}\n"
+    return f
+
+
+# Derived spectrum parameters that overflow, underflow to 0 or are not finite (review findings 7, 8): the error
+# stands at the keyword that gave them, found when the case is read (nothing written, no nan in any file).
+DERIVED_SPECTRUM_PARAMETERS = [
+    # (name, sea state body, the keyword on line 5, what was found, what else the message names)
+    ("a wind speed whose Hs = 0.21 U^2/g overflows", "    spectrum PiersonMoskowitz;\n    windSpeed 1e200;\n",
+     "windSpeed", "1e200", ["Hs"]),
+    ("a wind speed and g whose Hs underflows to 0",
+     "    spectrum PiersonMoskowitz;\n    windSpeed 1e-170;\n    g 1e300;\n", "windSpeed", "1e-170", ["Hs", "m0"]),
+    ("an Hs whose m0 = Hs^2/16 underflows to 0", "    spectrum JONSWAP;\n    Hs 1e-200;\n    Tp 10;\n", "Hs",
+     "1e-200", ["m0"]),
+    ("a custom table whose m0 overflows", "    spectrum custom;\n    table ((0 0) (1e300 1e300));\n", "table", "inf",
+     ["m0"]),
+]
+for _name, _body, _keyword, _found, _mentions in DERIVED_SPECTRUM_PARAMETERS:
+    variant("waves: " + _name)(lambda body=_body, keyword=_keyword, found=_found, mentions=_mentions: (
+        sea(body), Expect(Loc(WAVES_F, 5, "storm/" + keyword), found=[found], mentions=[word(m) for m in mentions])))
+
+
+@variant("waves: a spectrum with no energy at the case's frequencies")
+def _():
+    # The base case runs 0.2 0.4 0.6 rad/s; the table's energy is between 50 and 60 rad/s.
+    f = sea("    spectrum custom;\n    table ((50 1) (60 1));\n")
+    return f, Expect(Loc(WAVES_F, [2, 3, 4, 5, 6], "storm"), found=["m0"], mentions=["0.2", "0.6"])
+
+
 @variant("power: an absorber naming an unknown force")
 def _():
     f = with_output(base(), "power")

@@ -69,8 +69,8 @@ int run(const std::string& caseDir, unsigned threads) {
             SeaStateRun run{st, waves::directionWeights(st, model.control.directions), 0.0};
             std::vector<double> s(model.control.frequencies.size());
             for (std::size_t f = 0; f < s.size(); ++f) s[f] = st.spectrum(model.control.frequencies[f]);
-            const double hs = st.spectrum.significantWaveHeight();
-            run.coverage = spectralMoments(model.control.frequencies, s).m0 / (hs * hs / 16);
+            run.coverage = waves::frequencyCoverage(st, spectralMoments(model.control.frequencies, s).m0,
+                                                    model.control.frequencies);
             seaStates.push_back(std::move(run));
         }
         for (const std::string& n : notes) std::cout << n << '\n';
