@@ -271,6 +271,16 @@ std::string controlDictLogLine(const std::vector<std::string>& written) {
     return "kept the existing system/controlDict (an importer never overwrites it)";
 }
 
+void OptionsGivenOnce::seen(const std::string& option, const std::string& value, const std::string& spelling) {
+    const std::string given =
+        spelling.empty() ? quoteInput(value) : spelling + (value.empty() ? "" : " ") + quoteInput(value);
+    const auto [it, inserted] = first_.emplace(option, given);
+    if (inserted) return;
+    throw InputError({"", 0, 0, option}, "found it twice" +
+                                             (given.empty() ? std::string() : " (" + it->second + ", " + given + ")") +
+                                             ", expected it once");
+}
+
 HydroSymmetry parseSymmetryOption(const std::string& value) {
     if (const std::optional<HydroSymmetry> s = parseSymmetry(value)) return *s;
     throw InputError({"", 0, 0, "-symmetry"}, "found '" + quoteInput(value) + "', expected " + symmetryValues +

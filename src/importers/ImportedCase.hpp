@@ -58,6 +58,19 @@ std::string starterControlDictText(const std::string& header);
 // The log line for the controlDict of an import, given writeImportedCase's list: written, or kept as it was.
 std::string controlDictLogLine(const std::vector<std::string>& written);
 
+// Every importer's options are given once (a repeat was silently last-wins): `seen(option, value, spelling)`
+// records one use of `option` (its canonical name; `spelling` what was typed, given for an option with two
+// spellings such as -referencePoint and the old -referencePoints) and throws InputError at the option on a second use
+// of any of its spellings, naming both:
+// "-g: found it twice (9.7, 9.9), expected it once".
+class OptionsGivenOnce {
+public:
+    void seen(const std::string& option, const std::string& value, const std::string& spelling = "");
+
+private:
+    std::map<std::string, std::string> first_;  // canonical option -> how it was first given, for the message
+};
+
 // `-symmetry VALUE`, the option of every importer (docs/hydro-data.md): `xz` or `none`, else an InputError naming
 // the option, what was found and the allowed values.
 HydroSymmetry parseSymmetryOption(const std::string& value);

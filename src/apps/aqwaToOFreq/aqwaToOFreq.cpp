@@ -14,7 +14,7 @@
 namespace {
 
 const char* usage =
-    "Usage: aqwaToOFreq [-case DIR] [-body NAME] [-symmetry xz] [-help] FILE.LIS\n"
+    "Usage: aqwaToOFreq [-case DIR] [-body NAME] [-symmetry xz] [-help] [-version] FILE.LIS\n"
     "\n"
     "Reads an ANSYS AQWA-LINE listing of one structure (hydrostatic stiffness, added mass and damping per\n"
     "frequency, total Froude-Krylov + diffraction excitation, mass and inertia, all with respect to the\n"
@@ -30,7 +30,8 @@ const char* usage =
     "  -symmetry xz\n"
     "              declare the hull symmetric about the plane y = 0: writes `symmetry xz;` into the hydroData,\n"
     "              so that oFreq mirrors headings past the listing's (docs/hydro-data.md)\n"
-    "  -help       print this message\n";
+    "  -help       print this message\n"
+    "  -version    print the version\n";
 
 int fail(const std::string& message) {
     std::cerr << "aqwaToOFreq: error: " << message << '\n';
@@ -44,10 +45,15 @@ int main(int argc, char** argv) {
     using namespace ofreq;
     std::string caseDir = ".", body, listing;
     HydroSymmetry symmetry = HydroSymmetry::none;
+    import::OptionsGivenOnce once;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "-help" || a == "--help" || a == "-h") {
             std::cout << usage;
+            return 0;
+        }
+        if (a == "-version" || a == "--version") {
+            std::cout << "aqwaToOFreq " << OFREQ_VERSION << '\n';
             return 0;
         }
         if ((a == "-case" || a == "-body" || a == "-symmetry") && i + 1 >= argc)
@@ -55,6 +61,13 @@ int main(int argc, char** argv) {
                         (a == "-case"   ? " DIR"
                          : a == "-body" ? " NAME"
                                         : " xz"));
+        if (a == "-case" || a == "-body" || a == "-symmetry") {
+            try {
+                once.seen(a, argv[i + 1]);
+            } catch (const InputError& e) {
+                return fail(e.what());
+            }
+        }
         if (a == "-case") {
             caseDir = argv[++i];
         } else if (a == "-body") {
@@ -67,7 +80,7 @@ int main(int argc, char** argv) {
             }
         } else if (!a.empty() && a[0] == '-') {
             return fail("found the unknown option " + a +
-                        ", expected -case, -body, -symmetry or -help (aqwaToOFreq -help)");
+                        ", expected -case, -body, -symmetry, -help or -version (aqwaToOFreq -help)");
         } else if (listing.empty()) {
             listing = a;
         } else {

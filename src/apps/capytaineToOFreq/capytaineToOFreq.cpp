@@ -122,11 +122,14 @@ int main(int argc, char** argv) {
     std::string file;
     ImportOptions options;
     ofreq::HydroSymmetry symmetry = ofreq::HydroSymmetry::none;
+    ofreq::import::OptionsGivenOnce once;
     try {
         for (int i = 1; i < argc; ++i) {
             const std::string a = argv[i];
             auto value = [&]() -> std::string {
                 if (i + 1 >= argc) usageError(a + " needs a value");
+                // -referencePoint is given once per body (the same body twice is convertCapytaineDataset's error).
+                if (a != "-referencePoint") once.seen(a, argv[i + 1]);
                 return argv[++i];
             };
             if (a == "-help" || a == "--help" || a == "-h") {
@@ -147,6 +150,7 @@ int main(int argc, char** argv) {
             } else if (a == "-symmetry") {
                 symmetry = ofreq::import::parseSymmetryOption(value());
             } else if (a == "-hydroOnly") {
+                once.seen(a, "");
                 options.hydroOnly = true;
             } else if (!a.empty() && a[0] == '-') {
                 usageError("unknown option " + a);

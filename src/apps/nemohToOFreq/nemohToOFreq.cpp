@@ -16,7 +16,7 @@ namespace {
 
 const char* usage =
     "Usage: nemohToOFreq [-case DIR] [-bodies '(a b ...)'] [-referencePoint '((x y z) ...)'] [-symmetry xz]\n"
-    "                    [-help] NEMOH_DIR\n"
+    "                    [-help] [-version] NEMOH_DIR\n"
     "\n"
     "Reads a NEMOH run directory: Nemoh.cal, results/RadiationCoefficients.tec, results/ExcitationForce.tec,\n"
     "Mechanics/Kh.dat and, when present, Mechanics/Inertia.dat, Km.dat and Badd.dat. Writes into the case DIR\n"
@@ -37,7 +37,8 @@ const char* usage =
     "                         must then equal\n"
     "  -symmetry xz           declare the hulls symmetric about the plane y = 0: writes `symmetry xz;` into every\n"
     "                         hydroData, so that oFreq mirrors headings past the run's (docs/hydro-data.md)\n"
-    "  -help                  print this message\n";
+    "  -help                  print this message\n"
+    "  -version               print the version\n";
 
 int fail(const std::string& message) {
     std::cerr << "nemohToOFreq: error: " << message << '\n';
@@ -68,10 +69,15 @@ int main(int argc, char** argv) {
     std::string caseDir = ".", nemohDir;
     import::nemoh::NemohOptions options;
     HydroSymmetry symmetry = HydroSymmetry::none;
+    import::OptionsGivenOnce once;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "-help" || a == "--help" || a == "-h") {
             std::cout << usage;
+            return 0;
+        }
+        if (a == "-version" || a == "--version") {
+            std::cout << "nemohToOFreq " << OFREQ_VERSION << '\n';
             return 0;
         }
         const bool points = a == "-referencePoints" || a == "-referencePoint";
@@ -81,6 +87,13 @@ int main(int argc, char** argv) {
                          : a == "-bodies"   ? " '(a b ...)'"
                          : a == "-symmetry" ? " xz"
                                             : " '((x y z) ...)'"));
+        if (a == "-case" || a == "-bodies" || a == "-symmetry" || points) {
+            try {
+                once.seen(points ? "-referencePoint" : a, argv[i + 1], points ? a : "");
+            } catch (const InputError& e) {
+                return fail(e.what());
+            }
+        }
         if (a == "-case") {
             caseDir = argv[++i];
         } else if (a == "-bodies") {
@@ -111,8 +124,9 @@ int main(int argc, char** argv) {
                 return fail(e.what());
             }
         } else if (!a.empty() && a[0] == '-') {
-            return fail("found the unknown option " + a +
-                        ", expected -case, -bodies, -referencePoint, -symmetry or -help (nemohToOFreq -help)");
+            return fail(
+                "found the unknown option " + a +
+                ", expected -case, -bodies, -referencePoint, -symmetry, -help or -version (nemohToOFreq -help)");
         } else if (nemohDir.empty()) {
             nemohDir = a;
         } else {

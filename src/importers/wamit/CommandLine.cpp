@@ -127,6 +127,7 @@ std::vector<Vector3> parsePointList(const std::string& text, const std::string& 
 
 Options parseCommandLine(const std::vector<std::string>& args) {
     Options o;
+    import::OptionsGivenOnce once;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
         if (a == "-help" || a == "--help" || a == "-h") {
@@ -139,6 +140,8 @@ Options parseCommandLine(const std::vector<std::string>& args) {
         }
         const auto value = [&]() -> const std::string& {
             if (i + 1 >= args.size()) throw CommandLineError(a + ": found nothing after it, expected its value");
+            const bool point = a == "-referencePoint" || a == "-referencePoints";
+            once.seen(point ? "-referencePoint" : a, args[i + 1], point ? a : "");
             return args[++i];
         };
         if (a == "-case")

@@ -146,6 +146,14 @@ def main():
                 r"box\.LIS:353: found the direction -90 twice, expected distinct directions")
 
         expect_error("an unknown option", imp, case, args.lis, r"found the unknown option -rho", extra=("-rho", "1"))
+        # Every option once (review finding 10: a repeat was silently last-wins).
+        expect_error("-body twice", imp, case, args.lis, r"^-body: found it twice \(a, b\), expected it once$",
+                     extra=("-body", "a", "-body", "b"))
+        expect_error("-symmetry twice", imp, case, args.lis, r"^-symmetry: found it twice \(xz, none\), expected it once$",
+                     extra=("-symmetry", "xz", "-symmetry", "none"))
+        p = run([imp, "-version"])
+        check("-version prints the version", p.returncode == 0 and re.fullmatch(r"aqwaToOFreq \S+\n", p.stdout) is not None,
+              repr(p.stdout + p.stderr))
         expect_error("a bad body name", imp, case, args.lis, r"found the body name '1box'", extra=("-body", "1box"))
         # -body follows the one rule for names that become paths (core/Names: checkPathName): never a name that
         # leaves constant/hydroData, and the message quotes at most 80 characters of it.

@@ -962,6 +962,11 @@ TEST(CapytaineBadInput, CommandLine) {
                        "-body: found the body name '" + std::string(80, 'x') +
                            "... (300 bytes)', expected letters, digits, '_', '-' and '.' (not first), at most 100 "
                            "characters, since it names a file or folder; it has 300 characters");
+    // Every option once (review finding 10: a repeat was silently last-wins); -referencePoint once per body.
+    expectCleanFailure("ok.nc", &s, "-hydroOnly -hydroOnly", "-hydroOnly: found it twice, expected it once");
+    expectCleanFailure("ok.nc", &s, "-body a -body b", "-body: found it twice (a, b), expected it once");
+    expectCleanFailure("ok.nc", &s, "-referencePoint '(0 0 -0.5)' -referencePoint '(0 0 -0.5)'",
+                       "-referencePoint: found two points for body ok, expected one");
     expectCleanFailure("ok.nc", &s, "-frobnicate",
                        "unknown option -frobnicate (capytaineToOFreq -help lists the options)");
 }

@@ -221,6 +221,15 @@ def main():
             extra=("-referencePoints", "((0 0 0))"))
         bad("-referencePoint with 4 numbers", r"found 4 numbers in -referencePoint,", extra=("-referencePoint", "(0 0 0 1)"))
         bad("an unknown option", r"found the unknown option -rho", extra=("-rho", "1025"))
+        # Every option once (review finding 10: a repeat was silently last-wins), both spellings of -referencePoint.
+        bad("-bodies twice", r"^-bodies: found it twice \(\(a\), \(b\)\), expected it once$",
+            extra=("-bodies", "(a)", "-bodies", "(b)"))
+        bad("-referencePoint and -referencePoints", r"^-referencePoint: found it twice \(-referencePoint \(0 0 0\), "
+            r"-referencePoints \(1 1 1\)\), expected it once$",
+            extra=("-referencePoint", "(0 0 0)", "-referencePoints", "(1 1 1)"))
+        p = run([imp, "-version"])
+        check("-version prints the version", p.returncode == 0 and re.fullmatch(r"nemohToOFreq \S+\n", p.stdout) is not None,
+              repr(p.stdout + p.stderr))
         p = run([imp, "-case", case, os.path.join(tmp, "nowhere")])
         check("a missing NEMOH directory", p.returncode == 1 and "found no directory" in p.stderr)
         p = run([imp, "-case", os.path.join(tmp, "nocase"), os.path.join(args.data, "singleBody")])

@@ -122,6 +122,10 @@ CASES = [
      ["tanker.cfg:9: found IPEROUT=x, expected an integer value"]),
     ("-referencePoints for two bodies", None, ["-referencePoints", "((0 0 0) (1 1 1))"],
      ["-referencePoint: found 2 points, expected one per body (NBODY 1 from"]),
+    # Every option once (review finding 10: a repeat was silently last-wins), both spellings of -referencePoint.
+    ("-g twice", None, ["-g", "9.7", "-g", "9.9"], ["-g: found it twice (9.7, 9.9), expected it once"]),
+    ("-referencePoint and -referencePoints", None, ["-referencePoint", "((0 0 0))", "-referencePoints", "((1 1 1))"],
+     ["-referencePoint: found it twice (-referencePoint ((0 0 0)), -referencePoints ((1 1 1))), expected it once"]),
     ("-rho not a number", None, ["-rho", "heavy"], ["-rho: found 'heavy', expected a positive number"]),
     ("unknown option", None, ["-depth", "70"], ["found the option -depth, expected one of -case -rho -g -ulen -bodies -referencePoint -frc -out -symmetry -help -version"]),
     ("no case directory", None, ["-case", "nowhere"], ["found no directory nowhere, expected the case directory"]),
