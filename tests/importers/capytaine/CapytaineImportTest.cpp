@@ -945,6 +945,19 @@ TEST(CapytaineBadInput, RhoAndGArePositive) {
     expectCleanFailure("g.nc", &t, "", "g.nc: g: found 0, expected a positive gravitational acceleration (m/s^2)");
 }
 
+// Body names taken from the dataset's DOF names follow core/Names' rule and are quoted (review finding 9): a
+// terminal escape in a DOF name (the reviewer's twoCylinders.nc with cyl1__ patched to c\x1b[1__) is one message
+// with the byte shown as \x1b, never the raw ESC.
+TEST(CapytaineBadInput, BodyNameFromTheDofNamesIsCheckedAndQuoted) {
+    Synthetic s;
+    s.dofs = {"c\x1b[1__Surge", "c\x1b[1__Heave", "cyl2__Surge", "cyl2__Heave"};
+    s.rotationCentres = {{"c\x1b[1", {0, 0, 0}}, {"cyl2", {0, 0, 0}}};
+    expectCleanFailure("esc.nc", &s, "",
+                       "found the body name 'c\\x1b[1', expected letters, digits, '_', '-' and '.' (not first), at "
+                       "most 100 characters, since it names a file or folder; it holds '\\x1b' (in the DOF names: "
+                       "rename with -bodies (a b ...))");
+}
+
 TEST(CapytaineBadInput, CommandLine) {
     Synthetic s;
     expectCleanFailure("ok.nc", &s, "-referencePoint '(1 2)'",
