@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <unordered_set>
 
 #include "assembly/GlobalSystem.hpp"
 #include "core/Errors.hpp"
@@ -91,8 +92,15 @@ int run(const std::string& caseDir, unsigned threads) {
 
     checkOutputFits(model, points.size());  // a run too big for the disk is refused now, not after hours of solving
     const std::vector<std::string> names = frequencyFolderNames(model.control.frequencies);
-    {  // refused before solving: an output folder that is a link out of the case (deeper ones when writing)
-        std::vector<std::string> top = names;
+    {  // refused before solving: an output folder that is a link out of the case (deeper ones when writing).
+        // Only names the case already holds can be links: one scan of the case folder picks them out, so a
+        // million frequencies cost one hashed look-up each, not a stat each (review finding 13).
+        std::unordered_set<std::string> present;
+        std::error_code ec;
+        for (const auto& e : std::filesystem::directory_iterator(caseDir, ec)) present.insert(e.path().filename());
+        std::vector<std::string> top;
+        for (const std::string& n : names)
+            if (ec || present.count(n)) top.push_back(n);
         top.push_back("postProcessing");
         checkInsideCase(caseDir, top);
     }
