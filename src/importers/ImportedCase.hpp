@@ -58,6 +58,19 @@ std::string starterControlDictText(const std::string& header);
 // The log line for the controlDict of an import, given writeImportedCase's list: written, or kept as it was.
 std::string controlDictLogLine(const std::vector<std::string>& written);
 
+// Every importer's options are given once (a repeat was silently last-wins): `seen(option, value, spelling)`
+// records one use of `option` (its canonical name; `spelling` what was typed, given for an option with two
+// spellings such as -referencePoint and the old -referencePoints) and throws InputError at the option on a second use
+// of any of its spellings, naming both:
+// "-g: found it twice (9.7, 9.9), expected it once".
+class OptionsGivenOnce {
+public:
+    void seen(const std::string& option, const std::string& value, const std::string& spelling = "");
+
+private:
+    std::map<std::string, std::string> first_;  // canonical option -> how it was first given, for the message
+};
+
 // `-symmetry VALUE`, the option of every importer (docs/hydro-data.md): `xz` or `none`, else an InputError naming
 // the option, what was found and the allowed values.
 HydroSymmetry parseSymmetryOption(const std::string& value);
@@ -66,10 +79,15 @@ HydroSymmetry parseSymmetryOption(const std::string& value);
 // what was declared, and the warning of symmetryWarning when the data contradict it.
 std::vector<std::string> declareSymmetry(ImportedCase& c, HydroSymmetry symmetry);
 
+// The last guard before an import writes: every number of every database, body and force must be finite (an
+// importer checks its conversions where it knows the source file and line; this catches any it missed). Throws
+// InputError naming the file to be written, the keyword and the entry, e.g. constant/hydroData/body1/addedMass.
+void checkFiniteImport(const ImportedCase& c);
+
 // Writes everything into the case as one transaction (core/CaseTransaction.hpp: all or nothing, under the case's
 // lock, completing or removing what a dead writer left, which `log` reports; by default on standard output).
 // Returns the files written, relative to the case. system/controlDict is written (the starter) only when the case
-// has none: an importer never overwrites a controlDict.
+// has none: an importer never overwrites a controlDict. Calls checkFiniteImport first: nothing is written on inf.
 std::vector<std::string> writeImportedCase(const std::filesystem::path& caseDir, const ImportedCase& c,
                                            const std::string& header, const WriteLog& log = {});
 
