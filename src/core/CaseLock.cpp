@@ -42,11 +42,17 @@ CaseLock::CaseLock(const std::filesystem::path& caseDir) {
         throw std::runtime_error("cannot create the lock file " + std::string(caseLockName) +
                                  " in the case: " + std::strerror(e));
     }
+    // Checked on the open descriptor before anything is written (the open has no O_TRUNC): a hard link's other
+    // name is a file elsewhere, which rewriting the lock would overwrite.
     struct stat st {};
-    if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
+    const bool stated = ::fstat(fd_, &st) == 0;
+    if (!stated || !S_ISREG(st.st_mode) || st.st_nlink > 1) {
+        const std::string what = !stated              ? std::string("cannot be examined: ") + std::strerror(errno)
+                                 : !S_ISREG(st.st_mode) ? std::string("it is not a regular file")
+                                                        : "it is a hard link (" + std::to_string(st.st_nlink) + " names)";
         ::close(fd_);
-        throw std::runtime_error(std::string(caseLockName) +
-                                 " in the case is not a regular file, expected the case's lock file");
+        throw std::runtime_error(std::string(caseLockName) + " in the case is not oFreq's lock file: " + what +
+                                 "; remove it");
     }
     struct flock l {};
     l.l_type = F_WRLCK;

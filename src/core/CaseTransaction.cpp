@@ -114,11 +114,13 @@ pid_t stagingPid(const std::string& name) {
 struct Journal {
     pid_t pid = 0;
     std::string staging;  // the staging folder's name, in the case
+    int stagingLine = 0;  // where the journal names it (for messages)
     enum class Kind { makeDir, place, remove };
     struct Step {
         Kind kind;
         std::size_t index;  // place: the staged entry <staging>/<index>; remove: its place in <staging>/.old
         std::string path;   // relative to the case
+        int line = 0;       // in the journal (for messages)
     };
     std::vector<Step> steps;
 };
@@ -135,16 +137,19 @@ std::string journalText(const Journal& j) {
     return s + "end\n";
 }
 
+// The one message for a journal that recovery refuses: its line and why; nothing has been touched.
+std::runtime_error damagedJournal(int line, const std::string& why) {
+    return std::runtime_error(std::string("the case holds a damaged journal ") + caseJournalName + " (line " +
+                              std::to_string(line) + ": " + why + "): check the case and remove the journal and the " +
+                              stagingPrefix + "* folders by hand");
+}
+
 Journal parseJournal(const std::string& text) {
     Journal j;
     std::size_t at = 0;
     int line = 0;
     bool ended = false;
-    auto damaged = [&](const std::string& why) {
-        return std::runtime_error(
-            std::string("the case holds a damaged journal ") + caseJournalName + " (line " + std::to_string(line) +
-            ": " + why + "): check the case and remove the journal and the " + stagingPrefix + "* folders by hand");
-    };
+    auto damaged = [&](const std::string& why) { return damagedJournal(line, why); };
     while (at < text.size()) {
         const std::size_t end = text.find('\n', at);
         if (end == std::string::npos) throw damaged("the last line is incomplete");
@@ -170,10 +175,11 @@ Journal parseJournal(const std::string& text) {
             if (stagingPid(rest) == 0 || rest.rfind(stagingPrefix, 0) != 0)
                 throw damaged("found the staging folder " + quoteInput(rest) + ", expected " + stagingPrefix + "<pid>");
             j.staging = rest;
+            j.stagingLine = line;
         } else if (word == "mkdir") {
             if (!safeRelativePath(rest))
                 throw damaged("found the path " + quoteInput(rest) + ", expected one inside the case");
-            j.steps.push_back({Journal::Kind::makeDir, 0, rest});
+            j.steps.push_back({Journal::Kind::makeDir, 0, rest, line});
         } else if (word == "place" || word == "remove") {
             const std::size_t sp2 = rest.find(' ');
             std::size_t k = 0;
@@ -181,7 +187,7 @@ Journal parseJournal(const std::string& text) {
             const std::string path = sp2 == std::string::npos ? "" : rest.substr(sp2 + 1);
             if (!safeRelativePath(path))
                 throw damaged("found the path " + quoteInput(path) + ", expected one inside the case");
-            j.steps.push_back({word == "place" ? Journal::Kind::place : Journal::Kind::remove, k, path});
+            j.steps.push_back({word == "place" ? Journal::Kind::place : Journal::Kind::remove, k, path, line});
         } else if (l == "end") {
             ended = true;
         } else {
@@ -196,11 +202,45 @@ fs::path asidePath(const fs::path& staging, const Journal::Step& st) {
     return staging / ".old" / ((st.kind == Journal::Kind::remove ? "r" : "") + std::to_string(st.index));
 }
 
+// Why the journal's staging folder cannot be used, empty when it can: it must be a real folder directly in the case
+// (lstat: never a link, even one that leads inside the case), named for the journal's process, and its .old (where
+// replaced outputs are moved aside) a real folder or absent. Checked before recovery and again before every step.
+std::string stagingProblem(const fs::path& caseDir, const Journal& j) {
+    if (j.staging != stagingPrefix + std::to_string(j.pid))
+        return "found the staging folder " + quoteInput(j.staging) + " for process " + std::to_string(j.pid) +
+               ", expected " + stagingPrefix + std::to_string(j.pid);
+    struct stat st {};
+    if (::lstat((caseDir / j.staging).c_str(), &st) != 0) return "";  // gone: the caller removes the journal
+    if (!S_ISDIR(st.st_mode))
+        return "the staging folder " + j.staging + " is " + (S_ISLNK(st.st_mode) ? "a symbolic link" : "not a folder");
+    if (::lstat((caseDir / j.staging / ".old").c_str(), &st) == 0 && !S_ISDIR(st.st_mode))
+        return j.staging + "/.old is " + (S_ISLNK(st.st_mode) ? "a symbolic link" : "not a folder");
+    return "";
+}
+
+// What a step of a commit checks at the moment it runs (not once before the commit: an earlier step, or a process
+// meanwhile, may have put a link in place): its staging folder, and every existing folder on the way to its path
+// (lstat of each, checkInsideCase). `recovering`: a refusal is the journal's damage, naming the step's line.
+void checkStep(const fs::path& caseDir, const Journal& j, const Journal::Step& st, bool recovering) {
+    const std::string problem = stagingProblem(caseDir, j);
+    if (!problem.empty()) {
+        if (recovering) throw damagedJournal(j.stagingLine, problem);
+        throw std::runtime_error(problem);
+    }
+    try {
+        checkInsideCase(caseDir, {st.path});
+    } catch (const std::runtime_error& e) {
+        if (recovering) throw damagedJournal(st.line, e.what());
+        throw;
+    }
+}
+
 // Redoes every step that is not done yet. Each step is decided by what is on the disk: a staged entry that still
 // exists has not been placed; a removed path that still exists has not been moved aside.
-void rollForward(const fs::path& caseDir, const Journal& j) {
+void rollForward(const fs::path& caseDir, const Journal& j, bool recovering) {
     const fs::path staging = caseDir / j.staging;
     for (const Journal::Step& st : j.steps) {
+        checkStep(caseDir, j, st, recovering);
         const fs::path target = caseDir / st.path;
         if (st.kind == Journal::Kind::makeDir) {
             makeDir(target, st.path);
@@ -223,6 +263,7 @@ void rollForward(const fs::path& caseDir, const Journal& j) {
 void rollBack(const fs::path& caseDir, const Journal& j) {
     const fs::path staging = caseDir / j.staging;
     for (auto it = j.steps.rbegin(); it != j.steps.rend(); ++it) {
+        checkStep(caseDir, j, *it, false);  // an undo never moves anything through a link out of the case either
         const fs::path target = caseDir / it->path;
         if (it->kind == Journal::Kind::makeDir) {
             ::rmdir(target.c_str());  // only if empty: a folder that held something before is not ours
@@ -248,16 +289,48 @@ void finish(const fs::path& caseDir, const Journal& j) {
     removeTree(caseDir / j.staging);
 }
 
+// Before any step of a recovery runs: no staged entry is, or holds, a link or anything but files and folders (a
+// writer stages nothing else, so such an entry was planted, and placing it would let a later step write through it
+// out of the case), and no step's path goes through a link out of the case as the case is now.
+void checkRecoverable(const fs::path& caseDir, const Journal& j) {
+    for (const Journal::Step& st : j.steps) {
+        if (st.kind == Journal::Kind::place) {
+            const std::string shown = j.staging + "/" + std::to_string(st.index);
+            const fs::path entry = caseDir / shown;
+            std::error_code ec;
+            const fs::file_status s = fs::symlink_status(entry, ec);
+            auto refuse = [&](const fs::path& p, const fs::file_status& f) {
+                const std::string name = p == entry ? shown : shown + "/" + p.lexically_relative(entry).string();
+                throw damagedJournal(st.line, "the staged entry " + quoteInput(name) + " is " +
+                                                  (fs::is_symlink(f) ? "a symbolic link" : "not a file or a folder"));
+            };
+            if (!fs::exists(s)) continue;  // placed already
+            if (!fs::is_regular_file(s) && !fs::is_directory(s)) refuse(entry, s);
+            if (fs::is_directory(s))
+                for (fs::recursive_directory_iterator it(entry, ec), end; !ec && it != end; it.increment(ec)) {
+                    const fs::file_status f = it->symlink_status(ec);  // the iterator never follows a link
+                    if (!fs::is_regular_file(f) && !fs::is_directory(f)) refuse(it->path(), f);
+                }
+            if (ec) throw damagedJournal(st.line, "cannot read the staged entry " + shown + ": " + ec.message());
+        }
+        try {
+            checkInsideCase(caseDir, {st.path});
+        } catch (const std::runtime_error& e) {
+            throw damagedJournal(st.line, e.what());
+        }
+    }
+}
+
 // Under the lock: completes a pending journal, then removes every staging folder left by a dead writer.
 void recoverLocked(const fs::path& caseDir, const WriteLog& log) {
     const fs::path journalPath = caseDir / caseJournalName;
     if (lexists(journalPath)) {
         const Journal j = parseJournal(readRegularFile(journalPath, caseJournalName, {}, std::uintmax_t{64} << 20));
+        const std::string problem = stagingProblem(caseDir, j);
+        if (!problem.empty()) throw damagedJournal(j.stagingLine, problem);
         if (lexists(caseDir / j.staging)) {
-            std::vector<std::string> paths;
-            for (const Journal::Step& st : j.steps) paths.push_back(st.path);
-            checkInsideCase(caseDir, paths);  // a link planted since the kill is not followed either
-            rollForward(caseDir, j);
+            checkRecoverable(caseDir, j);
+            rollForward(caseDir, j, true);
             finish(caseDir, j);
             log("recovered the case: completed the write of process " + std::to_string(j.pid) +
                 ", which ended before it had finished (" + caseJournalName + ", " + std::to_string(j.steps.size()) +
@@ -349,7 +422,7 @@ void CaseTransaction::commit(const std::vector<OutputTarget>& targets, const std
     }
     try {
         flushPath(caseDir_, "the case");
-        rollForward(caseDir_, j);
+        rollForward(caseDir_, j, false);
     } catch (const std::exception& e) {
         try {
             rollBack(caseDir_, j);
@@ -412,6 +485,12 @@ void checkInsideCase(const fs::path& caseDir, const std::vector<std::string>& pa
 }
 
 void recoverCase(const fs::path& caseDir, const WriteLog& log) {
+    // Found now, not when the results are written after the solve: a case its user cannot write (a read-only file
+    // system, a folder without write permission). A missing case is left to the reader's own message.
+    const int writable = ::access(caseDir.c_str(), W_OK) == 0 ? 0 : errno;
+    if (writable != 0 && writable != ENOENT && writable != ENOTDIR)
+        throw std::runtime_error(std::string("cannot write the case (oFreq writes its results into it): ") +
+                                 std::strerror(writable));
     if (!hasDebris(caseDir)) {
         const CaseWriteState s = caseWriteState(caseDir);
         if (s.writer != 0) throw std::runtime_error(caseBusyMessage(s.writer));

@@ -2,7 +2,7 @@
 """Writes are atomic under kill -9, concurrent runs and a full disk (issue 7, item 3; docs/output.md, "Transactions").
 
 Usage: test_transaction.py --bin BUILD_DIR --source SOURCE_DIR TEST
-       (TEST: kill, stale, lock, staging, journal, symlink, disk, room)
+       (TEST: kill, stale, lock, staging, journal, recovery, symlink, disk, room)
 
   kill     a 25-body case of 2000 frequencies (the issue's size; --frequencies N for a quicker look: about 7 minutes
            on the idle 2-core machine, 11 minutes of CPU),
@@ -24,6 +24,10 @@ Usage: test_transaction.py --bin BUILD_DIR --source SOURCE_DIR TEST
            folder, an unknown step, a wrong header, binary bytes, a torn line) are one error naming the journal,
            touching nothing; a journal whose staging folder is gone is removed; 60 mutants of a good journal never
            crash oFreq or change anything outside the case.
+  recovery hostile journals that would make recovery reach out of the case (the staging folder a link, or named for
+           another process; a staged entry a link, or a folder holding one; a link an earlier step placed; a remove
+           through a link; .old a link) are refused as damaged, naming the line, the case and the folder outside
+           byte for byte as they were; a lock file hard-linked elsewhere or not a regular file is refused.
   symlink  a link out of the case (postProcessing, postProcessing/motion, a frequency folder, a dangling one, an
            importer's constant/hydroData) is refused with one message naming it, nothing written anywhere; links
            inside the case, and a case folder that is itself a link, are written through.
@@ -46,6 +50,7 @@ import os
 import random
 import shutil
 import signal
+import stat
 import subprocess
 import sys
 import tempfile
@@ -528,6 +533,139 @@ def test_journal(args, work: str) -> None:
         shutil.rmtree(case)
 
 
+# --------------------------------------------------------------------------------------------------------- recovery
+
+def test_recovery(args, work: str) -> None:
+    """Recovery never reads, moves, creates or deletes anything outside the case (review findings 1a, 1b), and the
+    lock file is never one that is linked elsewhere (finding 3). Each hostile journal is refused as damaged, naming
+    its line, with the case and the folder outside byte for byte as they were."""
+    base = os.path.join(work, "base")
+    shutil.copytree(os.path.join(args.source, "cases", "singleBody"), base)
+    shutil.rmtree(os.path.join(base, "1"), ignore_errors=True)
+    ofreq = os.path.join(args.bin, "oFreq")
+
+    def journal(pid: int, staging: str, steps: list[str]) -> str:
+        return "oFreq journal 1\nprocess %d\nstaging %s\n%send\n" % (pid, staging, "".join(s + "\n" for s in steps))
+
+    def hostile(k: int, what: str, line: int, setup) -> None:
+        root = os.path.join(work, "r%d" % k)
+        case, outside = os.path.join(root, "case"), os.path.join(root, "outside")
+        shutil.copytree(base, case)
+        os.makedirs(outside)
+        with open(os.path.join(outside, "0"), "w") as o:
+            o.write("precious\n")
+        os.makedirs(os.path.join(outside, ".old", "r1"))
+        with open(os.path.join(outside, ".old", "r1", "keep"), "w") as o:
+            o.write("other\n")
+        with open(os.path.join(outside, "victim"), "w") as o:
+            o.write("keep me\n")
+        with open(os.path.join(case, ".oFreq-journal"), "w") as o:
+            o.write(setup(case, outside))
+        before, outside_before = tree(case), tree(outside)
+        r = run([ofreq, "-case", case])
+        tag = "recovery: %s" % what
+        check(r.returncode == 1 and r.stderr.count("\n") == 1 and
+              ("damaged journal .oFreq-journal (line %d:" % line) in r.stderr and "recovered" not in r.stdout,
+              tag + ": refused, one message naming the journal's line %d (exit %d: %s)"
+              % (line, r.returncode, r.stderr.strip()[:300]))
+        check(tree(outside) == outside_before, tag + ": the folder outside is byte for byte as it was")
+        after = without_lock(tree(case))  # the lock file, which the refusing run created (docs/output.md)
+        check(after == without_lock(before), tag + ": the case is unchanged (%s)"
+              % sorted(set(after.items()) ^ set(without_lock(before).items()))[:4])
+
+    # Finding 1a as the review wrote it: the staging folder is a link to a folder outside.
+    def staging_link(case, outside):
+        os.symlink(outside, os.path.join(case, ".oFreq-staging-4242"))
+        return journal(4242, ".oFreq-staging-4242", ["place 0 stolen", "remove 1 README.md"])
+
+    # Finding 1b as the review wrote it: a real staging folder whose entry 0 is a link out of the case.
+    def entry_link(case, outside):
+        st = os.path.join(case, ".oFreq-staging-4242")
+        os.makedirs(st)
+        os.symlink(outside, os.path.join(st, "0"))
+        with open(os.path.join(st, "1"), "w") as o:
+            o.write("pwned\n")
+        return journal(4242, ".oFreq-staging-4242",
+                       ["place 0 postProcessing", "mkdir postProcessing/sub", "place 1 postProcessing/sub/pwned"])
+
+    # The staging folder a link to a folder inside the case: still not the staging folder the writer made.
+    def staging_link_inside(case, outside):
+        os.makedirs(os.path.join(case, "mine", "0"))
+        os.symlink("mine", os.path.join(case, ".oFreq-staging-4242"))
+        return journal(4242, ".oFreq-staging-4242", ["place 0 stolen"])
+
+    # A staging folder named for another process than the journal's.
+    def other_pid(case, outside):
+        os.makedirs(os.path.join(case, ".oFreq-staging-4343", "0"))
+        return journal(4242, ".oFreq-staging-4343", ["place 0 stolen"])
+
+    # A staged folder holding a link out of the case, which a later step of the same journal writes through.
+    def nested_link(case, outside):
+        st = os.path.join(case, ".oFreq-staging-4242")
+        os.makedirs(os.path.join(st, "0"))
+        os.symlink(outside, os.path.join(st, "0", "sub"))
+        with open(os.path.join(st, "1"), "w") as o:
+            o.write("pwned\n")
+        return journal(4242, ".oFreq-staging-4242", ["place 0 postProcessing", "place 1 postProcessing/sub/pwned"])
+
+    # A link placed by an earlier step, through which a later remove would move a file from outside into the case.
+    def placed_link_remove(case, outside):
+        st = os.path.join(case, ".oFreq-staging-4242")
+        os.makedirs(st)
+        os.symlink(outside, os.path.join(st, "0"))
+        return journal(4242, ".oFreq-staging-4242", ["place 0 postProcessing", "remove 0 postProcessing/victim"])
+
+    # A remove whose parent is a link out of the case (there before the run).
+    def remove_through_link(case, outside):
+        os.makedirs(os.path.join(case, ".oFreq-staging-4242"))
+        os.symlink(outside, os.path.join(case, "results"))
+        return journal(4242, ".oFreq-staging-4242", ["remove 0 results/victim"])
+
+    # The staging folder's .old (where replaced outputs are moved aside) a link out of the case.
+    def old_link(case, outside):
+        st = os.path.join(case, ".oFreq-staging-4242")
+        os.makedirs(os.path.join(st, "0"))
+        os.symlink(os.path.join(outside, ".old"), os.path.join(st, ".old"))
+        return journal(4242, ".oFreq-staging-4242", ["place 0 constant", "remove 1 README.md"])
+
+    cases = [("the staging folder is a link out of the case (review 1a)", 3, staging_link),
+             ("a staged entry is a link out of the case (review 1b)", 4, entry_link),
+             ("the staging folder is a link inside the case", 3, staging_link_inside),
+             ("the staging folder is named for another process", 3, other_pid),
+             ("a staged folder holds a link out of the case", 4, nested_link),
+             ("a remove through a link an earlier step placed", 4, placed_link_remove),
+             ("a remove whose parent is a link out of the case", 4, remove_through_link),
+             ("the staging folder's .old is a link out of the case", 3, old_link)]
+    for k, (what, line, setup) in enumerate(cases):
+        hostile(k, what, line, setup)
+    # Finding 3: a lock file hard-linked to a file elsewhere (or not a regular file) is refused, never rewritten.
+    root = os.path.join(work, "lock")
+    case = os.path.join(root, "case")
+    shutil.copytree(base, case)
+    notes = os.path.join(root, "notes.txt")
+    with open(notes, "w") as o:
+        o.write("my notes\n")
+    os.link(notes, os.path.join(case, ".oFreq-lock"))
+    before = tree(case)
+    r = run([ofreq, "-case", case])
+    with open(notes) as f:
+        kept = f.read()
+    check(r.returncode == 1 and r.stderr.count("\n") == 1 and
+          ".oFreq-lock in the case is not oFreq's lock file: it is a hard link" in r.stderr,
+          "recovery: a hard-linked lock file is refused with one message (%s)" % r.stderr.strip()[:300])
+    check(kept == "my notes\n" and tree(case) == before, "recovery: the hard-linked file is unchanged, nothing written")
+    os.unlink(os.path.join(case, ".oFreq-lock"))
+    before = tree(case)  # without the FIFO, which tree() would block on
+    os.mkfifo(os.path.join(case, ".oFreq-lock"))
+    r = run([ofreq, "-case", case], timeout=60)
+    check(r.returncode == 1 and r.stderr.count("\n") == 1 and
+          ".oFreq-lock in the case is not oFreq's lock file: it is not a regular file" in r.stderr,
+          "recovery: a FIFO for a lock file is refused with one message (%s)" % r.stderr.strip()[:300])
+    fifo = stat.S_ISFIFO(os.lstat(os.path.join(case, ".oFreq-lock")).st_mode)
+    os.unlink(os.path.join(case, ".oFreq-lock"))
+    check(fifo and tree(case) == before, "recovery: the FIFO is left, nothing written beside it")
+
+
 # ------------------------------------------------------------------------------------------------------------- disk
 
 def mount(*a: str) -> bool:
@@ -565,8 +703,10 @@ def test_disk(args, work: str) -> int:
         check(mount("--bind", case, ro) and mount("-o", "remount,ro,bind", ro), "disk: a read-only bind mount")
         before = tree(ro)
         r = run([os.path.join(args.bin, "oFreq"), "-case", ro])
-        check(r.returncode == 1 and "Read-only file system" in r.stderr,
+        check(r.returncode == 1 and "Read-only file system" in r.stderr and r.stderr.count("\n") == 1,
               "disk: a run on a read-only case fails naming the reason (%s)" % r.stderr.strip()[:300])
+        check("solved" not in r.stdout and "omega =" not in r.stdout,
+              "disk: the read-only case is refused before anything is solved")
         check(tree(ro) == before, "disk: the read-only case is unchanged")
         subprocess.run(["umount", ro])
         # An importer whose rename of constant/bodies fails (it is a mount point, so it cannot be moved) after it
@@ -674,13 +814,13 @@ def main() -> int:
     ap.add_argument("--frequencies", type=int, default=2000)
     ap.add_argument("--kills", type=int, default=20)
     ap.add_argument("--pairs", type=int, default=30)
-    ap.add_argument("test", choices=["kill", "stale", "lock", "staging", "disk", "symlink", "room", "journal"])
+    ap.add_argument("test", choices=["kill", "stale", "lock", "staging", "disk", "symlink", "room", "journal", "recovery"])
     args = ap.parse_args()
     work = tempfile.mkdtemp(prefix="oFreq-transaction-")
     try:
         status = {"kill": test_kill, "stale": test_stale, "lock": test_lock, "staging": test_staging,
                   "disk": test_disk, "symlink": test_symlink, "room": test_room,
-                  "journal": test_journal}[args.test](args, work)
+                  "journal": test_journal, "recovery": test_recovery}[args.test](args, work)
     finally:
         shutil.rmtree(work, ignore_errors=True)
     if status == SKIP and not failures:
