@@ -73,7 +73,7 @@ add_test(NAME naturalModesUnequalMasses
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_unequal_masses.py --ofreq $<TARGET_FILE:oFreq>)
 # Writes are one transaction (docs/output.md): kill -9 at random instants of a 25-body write, stale outputs of an
 # earlier run, two runs on one case, dead runs' staging folders, a full disk, a read-only case, a failed import.
-foreach(t kill stale lock staging journal recovery symlink disk room)
+foreach(t kill stale lock staging journal recovery signal symlink disk room)
   add_test(NAME transaction_${t}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/transaction/test_transaction.py
             --bin $<TARGET_FILE_DIR:oFreq> --source ${PROJECT_SOURCE_DIR} ${t})

@@ -262,19 +262,31 @@ void rollForward(const fs::path& caseDir, const Journal& j, bool recovering) {
 // Undoes the steps done so far, in reverse (only in the process that failed; a later run always rolls forward).
 void rollBack(const fs::path& caseDir, const Journal& j) {
     const fs::path staging = caseDir / j.staging;
+    // An undo never moves anything through a link out of the case either: each step that has something to undo is
+    // checked when it is undone (a step not done, such as the one refused, has nothing to undo).
     for (auto it = j.steps.rbegin(); it != j.steps.rend(); ++it) {
-        checkStep(caseDir, j, *it, false);  // an undo never moves anything through a link out of the case either
         const fs::path target = caseDir / it->path;
         if (it->kind == Journal::Kind::makeDir) {
+            try {
+                checkStep(caseDir, j, *it, false);
+            } catch (const std::runtime_error&) {
+                continue;  // left: removing it would go through the link
+            }
             ::rmdir(target.c_str());  // only if empty: a folder that held something before is not ours
             continue;
         }
         const fs::path aside = asidePath(staging, *it);
         if (it->kind == Journal::Kind::place) {
             const fs::path staged = staging / std::to_string(it->index);
-            if (!lexists(staged) && lexists(target)) movePath(target, staged, it->path, j.staging);
+            if (!lexists(staged) && lexists(target)) {
+                checkStep(caseDir, j, *it, false);
+                movePath(target, staged, it->path, j.staging);
+            }
         }
-        if (lexists(aside)) movePath(aside, target, j.staging + "/.old", it->path);
+        if (lexists(aside)) {
+            checkStep(caseDir, j, *it, false);
+            movePath(aside, target, j.staging + "/.old", it->path);
+        }
     }
 }
 
@@ -355,6 +367,48 @@ void recoverLocked(const fs::path& caseDir, const WriteLog& log) {
     }
 }
 
+// SIGINT and SIGTERM during a write: the handler only notes the signal (async-signal-safe); the write checks it
+// between staged files, removes its staging folder (the case is as it was) and then dies of the signal. After the
+// commit point the steps are finished first (a few renames), so the case is the new output when it dies.
+volatile std::sig_atomic_t pendingSignal = 0;
+extern "C" void noteSignal(int sig) { pendingSignal = sig; }
+
+struct StopSignals {
+    struct sigaction oldInt {}, oldTerm {};
+    bool intSet = false, termSet = false;
+    StopSignals() {
+        pendingSignal = 0;
+        struct sigaction sa {};
+        sa.sa_handler = noteSignal;
+        sa.sa_flags = SA_RESTART;
+        sigemptyset(&sa.sa_mask);
+        // A signal the process ignores (SIGINT of a background job) stays ignored.
+        struct sigaction now {};
+        if (::sigaction(SIGINT, nullptr, &now) == 0 && now.sa_handler != SIG_IGN)
+            intSet = ::sigaction(SIGINT, &sa, &oldInt) == 0;
+        if (::sigaction(SIGTERM, nullptr, &now) == 0 && now.sa_handler != SIG_IGN)
+            termSet = ::sigaction(SIGTERM, &sa, &oldTerm) == 0;
+    }
+    ~StopSignals() {
+        if (intSet) ::sigaction(SIGINT, &oldInt, nullptr);
+        if (termSet) ::sigaction(SIGTERM, &oldTerm, nullptr);
+    }
+    StopSignals(const StopSignals&) = delete;
+    StopSignals& operator=(const StopSignals&) = delete;
+};
+
+// Ends the process by the signal it was sent (its exit status 128 + the signal, as a shell shows it).
+[[noreturn]] void dieOfSignal(int sig, const WriteLog& log, const std::string& state) {
+    log(std::string("stopped by signal ") + std::to_string(sig) + " (" + ::strsignal(sig) + ") while writing: " + state);
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+    ::_exit(128 + sig);
+}
+
+struct Interrupted : std::runtime_error {
+    Interrupted() : std::runtime_error("interrupted") {}
+};
+
 bool hasDebris(const fs::path& caseDir) {
     std::error_code ec;
     for (const fs::directory_entry& e : fs::directory_iterator(caseDir, ec)) {
@@ -378,6 +432,7 @@ void CaseTransaction::commit(const std::vector<OutputTarget>& targets, const std
     j.staging = stagingPrefix + std::to_string(j.pid);
     const fs::path staging = caseDir_ / j.staging;
     const fs::path journalPath = caseDir_ / caseJournalName;
+    const StopSignals stopSignals;
     try {
         makeDir(staging, j.staging);
         for (std::size_t k = 0; k < targets.size(); ++k) {
@@ -385,6 +440,7 @@ void CaseTransaction::commit(const std::vector<OutputTarget>& targets, const std
             const fs::path fresh = staging / std::to_string(k);
             if (t.files.size() == 1 && t.files[0].name.empty()) {
                 writeNewFile(fresh, t.files[0].text(), t.path);
+                if (pendingSignal != 0) throw Interrupted();
                 continue;
             }
             makeDir(fresh, t.path);
@@ -393,6 +449,7 @@ void CaseTransaction::commit(const std::vector<OutputTarget>& targets, const std
                 for (std::size_t at = f.name.find('/'); at != std::string::npos; at = f.name.find('/', at + 1))
                     makeDir(fresh / f.name.substr(0, at), t.path + "/" + f.name.substr(0, at));
                 writeNewFile(fresh / f.name, f.text(), shown);
+                if (pendingSignal != 0) throw Interrupted();
             }
         }
         makeDir(staging / ".old", j.staging + "/.old");
@@ -412,12 +469,14 @@ void CaseTransaction::commit(const std::vector<OutputTarget>& targets, const std
                 throw std::runtime_error("found the output path " + quoteInput(st.path) +
                                          ", expected a path inside the case");
         flushPath(staging, j.staging, true);
+        if (pendingSignal != 0) throw Interrupted();
         writeNewFile(staging / "journal", journalText(j), j.staging + "/journal");
         flushPath(staging / "journal", j.staging + "/journal");
         // The commit point: from here the write is decided.
         movePath(staging / "journal", journalPath, j.staging + "/journal", caseJournalName);
     } catch (const std::exception& e) {
         removeTree(staging);
+        if (pendingSignal != 0) dieOfSignal(pendingSignal, log_, "removed the staging folder, the case is as it was");
         throw std::runtime_error(std::string(e.what()) + " (the case is as it was)");
     }
     try {
@@ -440,6 +499,7 @@ void CaseTransaction::commit(const std::vector<OutputTarget>& targets, const std
     } catch (const std::exception& e) {
         log_(std::string("warning: the write is complete, but ") + e.what() + ": the next run tidies the case");
     }
+    if (pendingSignal != 0) dieOfSignal(pendingSignal, log_, "the write had been committed and is complete");
 }
 
 namespace {

@@ -2,7 +2,7 @@
 """Writes are atomic under kill -9, concurrent runs and a full disk (issue 7, item 3; docs/output.md, "Transactions").
 
 Usage: test_transaction.py --bin BUILD_DIR --source SOURCE_DIR TEST
-       (TEST: kill, stale, lock, staging, journal, recovery, symlink, disk, room)
+       (TEST: kill, stale, lock, staging, journal, recovery, signal, symlink, disk, room)
 
   kill     a 25-body case of 2000 frequencies (the issue's size; --frequencies N for a quicker look: about 7 minutes
            on the idle 2-core machine, 11 minutes of CPU),
@@ -28,6 +28,9 @@ Usage: test_transaction.py --bin BUILD_DIR --source SOURCE_DIR TEST
            another process; a staged entry a link, or a folder holding one; a link an earlier step placed; a remove
            through a link; .old a link) are refused as damaged, naming the line, the case and the folder outside
            byte for byte as they were; a lock file hard-linked elsewhere or not a regular file is refused.
+  signal   SIGTERM while a 25-body write is staging: the process removes its staging folder and ends by the signal
+           (exit status 143); the case holds the old output. postProcessing swapped for a link out of the case while
+           the write stages: refused when the step runs, nothing written through it, the done steps undone.
   symlink  a link out of the case (postProcessing, postProcessing/motion, a frequency folder, a dangling one, an
            importer's constant/hydroData) is refused with one message naming it, nothing written anywhere; links
            inside the case, and a case folder that is itself a link, are written through.
@@ -666,6 +669,75 @@ def test_recovery(args, work: str) -> None:
     check(fifo and tree(case) == before, "recovery: the FIFO is left, nothing written beside it")
 
 
+# ----------------------------------------------------------------------------------------------------------- signal
+
+def test_signal(args, work: str) -> None:
+    """SIGTERM during the staging of a write: the staging folder is removed, the case is the old output, and the
+    process ends by the signal (exit status 143 in a shell)."""
+    old = os.path.join(work, "old")
+    make_case(args, old, 25, 300)
+    set_control(old, 300, 3.9)
+    check(run([os.path.join(args.bin, "oFreq"), "-case", old]).returncode == 0, "signal: the first run succeeds")
+    for k in range(3):
+        case = os.path.join(work, "case%d" % k)
+        shutil.copytree(old, case)
+        set_control(case, 290, 3.7)  # different folders: a finished write would differ from the old output
+        p, _ = start_run(args, case)
+        t = time.monotonic()
+        while p.poll() is None and not [n for n in debris(case) if n.startswith(".oFreq-staging-")] and \
+                time.monotonic() - t < 60:
+            time.sleep(0.0002)
+        during = not os.path.exists(os.path.join(case, ".oFreq-journal"))
+        p.send_signal(signal.SIGTERM)
+        code, _, err = finish_run(p)
+        tag = "signal: SIGTERM %d during the staging" % (k + 1)
+        if not during:
+            print("      (%s: the journal was already there; not counted)" % tag)
+            continue
+        check(code == -signal.SIGTERM, tag + ": the process ends by SIGTERM (exit status %d, expected -15) %s"
+              % (code, err.strip()[:200]))
+        check(debris(case) == [], tag + ": no staging folder or journal is left (%s)" % debris(case))
+        check(outputs_of(tree(case)) == outputs_of(tree(old)), tag + ": the case holds the old output")
+        break
+    else:
+        check(False, "signal: the staging phase was never caught (the write is too quick)")
+    # postProcessing swapped for a link out of the case while the write stages (after the checks before the solve
+    # and before the commit): every step is checked when it runs, so the link is refused, nothing written through
+    # it, and the steps done before it undone.
+    outside = os.path.join(work, "outside")
+    os.makedirs(outside)
+    with open(os.path.join(outside, "victim"), "w") as o:
+        o.write("keep me\n")
+    for k in range(3):
+        case = os.path.join(work, "swap%d" % k)
+        shutil.copytree(old, case)
+        set_control(case, 290, 3.7)
+        outside_before = tree(outside)
+        p, _ = start_run(args, case)
+        t = time.monotonic()
+        while p.poll() is None and not [n for n in debris(case) if n.startswith(".oFreq-staging-")] and \
+                time.monotonic() - t < 60:
+            time.sleep(0.0002)
+        os.rename(os.path.join(case, "postProcessing"), os.path.join(case, "moved"))
+        os.symlink(outside, os.path.join(case, "postProcessing"))
+        during = not os.path.exists(os.path.join(case, ".oFreq-journal"))
+        code, _, err = finish_run(p)
+        tag = "signal: postProcessing swapped for a link out of the case during staging %d" % (k + 1)
+        if not during:
+            print("      (%s: the journal was already there; not counted)" % tag)
+            continue
+        check(code == 1 and err.count("\n") == 1 and "postProcessing in the case is a symbolic link to" in err and
+              "the case is as it was" in err, tag + ": refused with one message naming the link (%s)" % err.strip()[:300])
+        check(tree(outside) == outside_before, tag + ": nothing written through the link")
+        os.unlink(os.path.join(case, "postProcessing"))
+        os.rename(os.path.join(case, "moved"), os.path.join(case, "postProcessing"))
+        check(outputs_of(tree(case)) == outputs_of(tree(old)) and debris(case) == [],
+              tag + ": the steps done before are undone: the old output")
+        break
+    else:
+        check(False, "signal: the staging phase was never caught for the swap (the write is too quick)")
+
+
 # ------------------------------------------------------------------------------------------------------------- disk
 
 def mount(*a: str) -> bool:
@@ -814,13 +886,13 @@ def main() -> int:
     ap.add_argument("--frequencies", type=int, default=2000)
     ap.add_argument("--kills", type=int, default=20)
     ap.add_argument("--pairs", type=int, default=30)
-    ap.add_argument("test", choices=["kill", "stale", "lock", "staging", "disk", "symlink", "room", "journal", "recovery"])
+    ap.add_argument("test", choices=["kill", "stale", "lock", "staging", "disk", "symlink", "room", "journal", "recovery", "signal"])
     args = ap.parse_args()
     work = tempfile.mkdtemp(prefix="oFreq-transaction-")
     try:
         status = {"kill": test_kill, "stale": test_stale, "lock": test_lock, "staging": test_staging,
                   "disk": test_disk, "symlink": test_symlink, "room": test_room,
-                  "journal": test_journal, "recovery": test_recovery}[args.test](args, work)
+                  "journal": test_journal, "recovery": test_recovery, "signal": test_signal}[args.test](args, work)
     finally:
         shutil.rmtree(work, ignore_errors=True)
     if status == SKIP and not failures:
