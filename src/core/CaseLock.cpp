@@ -47,9 +47,10 @@ CaseLock::CaseLock(const std::filesystem::path& caseDir) {
     struct stat st {};
     const bool stated = ::fstat(fd_, &st) == 0;
     if (!stated || !S_ISREG(st.st_mode) || st.st_nlink > 1) {
-        const std::string what = !stated              ? std::string("cannot be examined: ") + std::strerror(errno)
-                                 : !S_ISREG(st.st_mode) ? std::string("it is not a regular file")
-                                                        : "it is a hard link (" + std::to_string(st.st_nlink) + " names)";
+        const std::string what = !stated ? std::string("cannot be examined: ") + std::strerror(errno)
+                                 : !S_ISREG(st.st_mode)
+                                     ? std::string("it is not a regular file")
+                                     : "it is a hard link (" + std::to_string(st.st_nlink) + " names)";
         ::close(fd_);
         throw std::runtime_error(std::string(caseLockName) + " in the case is not oFreq's lock file: " + what +
                                  "; remove it");

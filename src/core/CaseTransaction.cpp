@@ -371,10 +371,13 @@ void recoverLocked(const fs::path& caseDir, const WriteLog& log) {
 // between staged files, removes its staging folder (the case is as it was) and then dies of the signal. After the
 // commit point the steps are finished first (a few renames), so the case is the new output when it dies.
 volatile std::sig_atomic_t pendingSignal = 0;
-extern "C" void noteSignal(int sig) { pendingSignal = sig; }
+extern "C" void noteSignal(int sig) {
+    pendingSignal = sig;
+}
 
 struct StopSignals {
-    struct sigaction oldInt {}, oldTerm {};
+    struct sigaction oldInt {};
+    struct sigaction oldTerm {};
     bool intSet = false, termSet = false;
     StopSignals() {
         pendingSignal = 0;
@@ -399,7 +402,8 @@ struct StopSignals {
 
 // Ends the process by the signal it was sent (its exit status 128 + the signal, as a shell shows it).
 [[noreturn]] void dieOfSignal(int sig, const WriteLog& log, const std::string& state) {
-    log(std::string("stopped by signal ") + std::to_string(sig) + " (" + ::strsignal(sig) + ") while writing: " + state);
+    log(std::string("stopped by signal ") + std::to_string(sig) + " (" + ::strsignal(sig) +
+        ") while writing: " + state);
     std::signal(sig, SIG_DFL);
     std::raise(sig);
     ::_exit(128 + sig);
