@@ -15,7 +15,11 @@ for t in "${targets[@]}"; do
     scratch="$build/fuzz-corpus/$t"
     mkdir -p "$scratch"
     echo "== $t: ${seconds} s"
-    if ! "$build/fuzz/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+    # An input may take 10 s; fuzzCapytaine's isolated child may spend its CPU limit (IsolationLimits: 20 s) inside
+    # the netCDF library before it is stopped with an InputError, so that target gets 60 s (wall time: the CPU limit under a loaded machine).
+    timeout=10
+    [ "$t" = fuzzCapytaine ] && timeout=60
+    if ! "$build/fuzz/$t" -max_total_time="$seconds" -timeout="$timeout" -rss_limit_mb=2048 -print_final_stats=1 \
             -artifact_prefix="$scratch/" "$scratch" "$here/corpus/$t" > "$scratch.log" 2>&1; then
         failed+=("$t")
         tail -40 "$scratch.log"

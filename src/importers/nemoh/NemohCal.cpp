@@ -75,9 +75,10 @@ NemohMode readMode(Reader& r, const std::string& what) {
         r.numbers(7, what + ": type (1 translation, 2 rotation), direction nx ny nz, point x y z");
     const std::size_t i = r.line() - 1;
     const TextFile& f = r.file();
-    const int type = static_cast<int>(v[0]);
-    if (v[0] != type || (type != 1 && type != 2))
+    // Compared as a double first: a value outside int's range (1e300) must not reach the cast (undefined).
+    if (v[0] != 1 && v[0] != 2)
         f.fail(i, "found mode type " + num(v[0]) + ", expected 1 (translation) or 2 (rotation) (" + what + ")");
+    const int type = v[0] == 1 ? 1 : 2;
     Vector3 n(v[1], v[2], v[3]);
     if (!(n.norm() > 0)) f.fail(i, "found the direction (0 0 0), expected a coordinate axis (" + what + ")");
     n /= n.norm();
@@ -191,8 +192,8 @@ NemohCal readNemohCal(const TextFile& f) {
     r.numbers(3, "the wave frequencies: [type] number, min, max");
     const auto dirs = r.numbers(3, "the wave directions: number, min and max in degrees");
     cal.directionsLine = static_cast<int>(r.line());
-    if (dirs[0] != std::floor(dirs[0]) || dirs[0] < 1)
-        f.fail(r.line() - 1, "found " + num(dirs[0]) + " directions, expected an integer >= 1");
+    if (dirs[0] != std::floor(dirs[0]) || dirs[0] < 1 || dirs[0] > 1e6)  // bounded before the cast to int
+        f.fail(r.line() - 1, "found " + num(dirs[0]) + " directions, expected an integer from 1 to 1e6");
     cal.nDirections = static_cast<int>(dirs[0]);
     cal.directionMin = dirs[1];
     cal.directionMax = dirs[2];
