@@ -23,6 +23,11 @@ ExcitationData readExcitationFile(const import::TextFile& f, const FrequencyColu
     }
     if (largest != modes)
         nf.fail(*largestAt, "found modes up to " + std::to_string(largest) + ", expected " + modesSource);
+    std::size_t groups = 0;  // (period, heading) blocks of rows: one vector of `modes` each
+    for (std::size_t k = 0; k < nf.rows.size(); ++k)
+        groups += k == 0 || nf.rows[k].v[0] != nf.rows[k - 1].v[0] || nf.rows[k].v[1] != nf.rows[k - 1].v[1];
+    checkDenseStorage(nf, *largestAt, modes, static_cast<double>(modes) * static_cast<double>(groups),
+                      std::to_string(modes) + " x " + std::to_string(groups) + " period-heading blocks");
 
     std::map<double, std::size_t> seen;
     std::vector<std::size_t> modeLinesFirst;  // the mode set of the first heading of the first period

@@ -14,6 +14,23 @@ std::string columnValueText(const FrequencyColumn& column, const std::string& te
     return s;
 }
 
+// The readers hold dense arrays per block of rows (modes^2 entries per frequency in .1, modes per frequency and
+// heading in .3) whatever rows are present. WAMIT omits only pairs that are zero, so that a real file has a fair
+// share of each block's entries: a mode index far beyond what its rows could fill (a damaged or hostile file; one
+// row "-0. 60000 1 ..." asks for two 60000 x 60000 matrices) is refused before anything is allocated.
+void checkDenseStorage(const NumericFile& nf, const NumericRow& where, int modes, double entries,
+                       const std::string& entriesText) {
+    constexpr double floor = 1 << 20;  // any file may ask for this many entries (16-24 MB)
+    constexpr double perRow = 64;      // and this many more per row it holds
+    constexpr double limit = 1 << 28;  // and never more (6.4 GB: 300 modes at 2900 frequencies)
+    const double allowed = std::min(limit, floor + perRow * static_cast<double>(nf.rows.size()));
+    if (entries > allowed)
+        nf.fail(where, "found modes up to " + std::to_string(modes) + " in " + std::to_string(nf.rows.size()) +
+                           " rows (" + entriesText + " entries), expected at most " +
+                           std::to_string(static_cast<long long>(allowed)) +
+                           " (2^20 plus 64 per row, at most 2^28): a damaged file?");
+}
+
 void rejectNegativeColumn(const NumericFile& nf, const NumericRow& r, const FrequencyColumn& column,
                           const std::string& text) {
     if (r.v[0] < 0 && r.v[0] != -1)
@@ -63,6 +80,10 @@ RadiationData readRadiationFile(const import::TextFile& f, const FrequencyColumn
                            "): only the zero- and infinite-frequency rows (PER <= 0) may omit Bbar");
     }
     const int n = out.modes = checkModeCount(nf, largest, largestAt, expectedModes);
+    std::size_t blocks = 0;
+    for (std::size_t k = 0; k < nf.rows.size(); ++k) blocks += k == 0 || nf.rows[k].v[0] != nf.rows[k - 1].v[0];
+    checkDenseStorage(nf, *largestAt, n, static_cast<double>(n) * n * static_cast<double>(blocks),
+                      std::to_string(n) + "^2 x " + std::to_string(blocks) + " frequency blocks");
 
     // Blocks of consecutive rows with one first-column value; each value once.
     std::map<double, std::size_t> seen;             // value -> first line of its block

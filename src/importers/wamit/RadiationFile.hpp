@@ -37,6 +37,14 @@ RadiationData readRadiationFile(const import::TextFile& f, const FrequencyColumn
 // "period 1.05 s", "frequency 0.2 rad/s": a first-column value as the messages and the log show it.
 std::string columnValueText(const FrequencyColumn& column, const std::string& text);
 
+// The readers hold dense arrays per block of rows (modes^2 entries per frequency in .1, modes per frequency and
+// heading in .3) whatever rows are present. WAMIT omits only entries that are zero, so that a real file fills a
+// fair share of what it asks for: `entries` beyond 2^20 plus 64 per row, or beyond 2^28 (a mode index no real
+// file of this size has; one row "-0. 60000 1 ..." asks for two 60000 x 60000 matrices) is an error at `where`,
+// before anything is allocated.
+void checkDenseStorage(const NumericFile& nf, const NumericRow& where, int modes, double entries,
+                       const std::string& entriesText);
+
 // WAMIT marks the zero- and infinite-frequency rows with a first column of -1 and 0 (whatever IPEROUT is); any
 // other value below zero is damaged data, an error naming the line (`text` is the value as the messages show it).
 void rejectNegativeColumn(const NumericFile& nf, const NumericRow& r, const FrequencyColumn& column,

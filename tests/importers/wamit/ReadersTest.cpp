@@ -79,6 +79,22 @@ TEST(RadiationFile, ModeCountMustBeSixPerBody) {
                     "g.1:2: found modes up to 6, expected 12 (6 per body for the 2 bodies of -bodies)");
 }
 
+TEST(RadiationFile, ModeIndexBeyondWhatTheRowsCouldFillIsRefusedBeforeAllocating) {
+    // Found by fuzzWamitRadiation: one row with I = 60000 asked for two 60000 x 60000 matrices (57 GB).
+    wamittest::TempDir d;
+    const std::string huge = " -0.  6000E+01       1  3.9 -0.5\n  2.0  6  6  1.0  1.0\n";
+    EXPECT_CONTAINS(inputError([&] { readRadiationFile(d.file("h.1", huge), FrequencyColumn(1), 0); }),
+                    "h.1:1: found modes up to 60000 in 2 rows (60000^2 x 2 frequency blocks entries), expected at most "
+                    "1048704 (2^20 plus 64 per row, at most 2^28)");
+    // 6 x 70 = 420 modes: 420^2 = 176400 entries for one row fits the floor; at 2 blocks of 2 rows too.
+    const std::string fits = "  2.0  1  1  1.0  1.0\n  2.0  420  420  1.0  1.0\n";
+    EXPECT_EQ(readRadiationFile(d.file("i.1", fits), FrequencyColumn(1), 0).modes, 420);
+    // 6 x 171 = 1026 modes: 1026^2 = 1052676 entries in one block is past 2^20 + 64 x 1.
+    const std::string past = "  2.0  1026  1026  1.0  1.0\n";
+    EXPECT_CONTAINS(inputError([&] { readRadiationFile(d.file("j.1", past), FrequencyColumn(1), 0); }),
+                    "j.1:1: found modes up to 1026 in 1 rows (1026^2 x 1 frequency blocks entries)");
+}
+
 TEST(RadiationFile, HeaderLineIsSkippedAndOnlyOne) {
     wamittest::TempDir d;
     const std::string data = "  2.0  1  1  1.5  0.5\n  2.0  6  6  2.5  0.25\n";
@@ -207,6 +223,20 @@ TEST(ExcitationFile, TruncatedAndInconsistentBlocks) {
     EXPECT_CONTAINS(inputError([&] { readExcitationFile(d.file("h.3", rows3(2.0) + later), col, 6, "the 6 modes"); }),
                     "h.3:7: found heading 6.000000E+01 for period 4.000000 s, expected heading 3.000000E+01, the "
                     "headings of the first period in the same order");
+}
+
+TEST(ExcitationFile, ModeCountBeyondWhatTheRowsCouldFillIsRefusedBeforeAllocating) {
+    // 6000 modes in 200 one-row (period, heading) blocks: 1.2e6 entries > 2^20 + 64 x 200 = 1061376.
+    wamittest::TempDir d;
+    std::string rows;
+    for (int h = 0; h < 200; ++h) rows += "  2.0  " + std::to_string(h) + "  6000  1 0 1 0\n";
+    EXPECT_CONTAINS(inputError([&] { readExcitationFile(d.file("x.3", rows), FrequencyColumn(1), 6000, "6000"); }),
+                    "x.3:1: found modes up to 6000 in 200 rows (6000 x 200 period-heading blocks entries), expected "
+                    "at most 1061376");
+    // 100 blocks (6e5 entries) are allowed.
+    rows.clear();
+    for (int h = 0; h < 100; ++h) rows += "  2.0  " + std::to_string(h) + "  6000  1 0 1 0\n";
+    EXPECT_EQ(readExcitationFile(d.file("y.3", rows), FrequencyColumn(1), 6000, "6000").headings.size(), 100u);
 }
 
 TEST(HydrostaticFile, EveryPairOnceAndFinite) {
