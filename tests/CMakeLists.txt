@@ -22,6 +22,12 @@ add_test(NAME regression
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression.py
           --bin $<TARGET_FILE_DIR:oFreq> --work ${CMAKE_CURRENT_BINARY_DIR}/regression)
 
+# Issue 8's byte-identity check: every tutorial, reference case and importer run writes the bytes it wrote on
+# the main the refactor started from (tests/identity/identity.yaml, manifest.json; tag issue8-base).
+add_test(NAME identity
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/identity/check_identity.py
+          --bin $<TARGET_FILE_DIR:oFreq> --work ${CMAKE_CURRENT_BINARY_DIR}/identity)
+
 # Mutation fuzzing of the tutorials' inputs: no input may crash oFreq or leave output behind.
 add_test(NAME fuzzInputs
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_inputs.py
