@@ -36,7 +36,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 # dictionary -> model (with hydro) -> assembly -> solver -> writers.
 # What every module uses: errors, aliases, quoting input in messages, reading input files at the trust boundary.
 add_library(ofreqCore STATIC src/core/Text.cpp src/core/RegularFile.cpp src/core/Names.cpp src/core/CaseLock.cpp
-  src/core/CaseTransaction.cpp)
+  src/core/CaseTransaction.cpp src/core/Log.cpp)
 target_include_directories(ofreqCore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(ofreqCore PUBLIC Eigen3::Eigen)
 target_compile_definitions(ofreqCore PUBLIC OFREQ_VERSION="${PROJECT_VERSION}")

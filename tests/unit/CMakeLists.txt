@@ -10,6 +10,7 @@ function(ofreq_unit_test name)
     PROPERTIES LABELS unit)
 endfunction()
 
+ofreq_unit_test(coreTest CoreTest.cpp)
 ofreq_unit_test(dictionaryTest DictionaryTest.cpp)
 ofreq_unit_test(modelTest ModelTest.cpp)
 ofreq_unit_test(hydroTest HydroTest.cpp)
