@@ -506,23 +506,6 @@ void CaseTransaction::commit(const std::vector<OutputTarget>& targets, const std
     if (pendingSignal != 0) dieOfSignal(pendingSignal, log_, "the write had been committed and is complete");
 }
 
-namespace {
-
-// Where a link leads, through chains of links, dangling ones included (weakly_canonical stops at a dangling link).
-fs::path linkTarget(fs::path p, std::error_code& ec) {
-    for (int hops = 0; hops < 40; ++hops) {
-        struct stat st {};
-        if (::lstat(p.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return fs::weakly_canonical(p, ec);
-        const fs::path to = fs::read_symlink(p, ec);
-        if (ec) return p;
-        p = to.is_absolute() ? to : fs::weakly_canonical(p.parent_path(), ec) / to;
-    }
-    ec = std::make_error_code(std::errc::too_many_symbolic_link_levels);
-    return p;
-}
-
-}  // namespace
-
 void checkInsideCase(const fs::path& caseDir, const std::vector<std::string>& paths) {
     std::error_code ec;
     const fs::path root = fs::canonical(caseDir, ec);
@@ -535,8 +518,8 @@ void checkInsideCase(const fs::path& caseDir, const std::vector<std::string>& pa
                 const fs::path full = caseDir / prefix;
                 struct stat st {};
                 if (::lstat(full.c_str(), &st) != 0) break;  // nothing below a missing folder exists either
-                const fs::path to = S_ISLNK(st.st_mode) ? linkTarget(full, ec) : root;
-                if (ec || std::mismatch(root.begin(), root.end(), to.begin(), to.end()).first != root.end()) {
+                const fs::path to = S_ISLNK(st.st_mode) ? linkDestination(full, ec) : root;
+                if (ec || !isInside(root, to)) {
                     std::error_code lec;
                     throw std::runtime_error(prefix + " in the case is a symbolic link to " +
                                              quoteInput(fs::read_symlink(full, lec).string()) +

@@ -72,6 +72,19 @@ bool isInside(const std::filesystem::path& root, const std::filesystem::path& p)
     return true;
 }
 
+std::filesystem::path linkDestination(std::filesystem::path p, std::error_code& ec) {
+    namespace fs = std::filesystem;
+    for (int hops = 0; hops < 40; ++hops) {
+        struct stat st {};
+        if (::lstat(p.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return fs::weakly_canonical(p, ec);
+        const fs::path to = fs::read_symlink(p, ec);
+        if (ec) return p;
+        p = to.is_absolute() ? to : fs::weakly_canonical(p.parent_path(), ec) / to;
+    }
+    ec = std::make_error_code(std::errc::too_many_symbolic_link_levels);
+    return p;
+}
+
 std::filesystem::path caseRootOf(const std::filesystem::path& caseDir) {
     namespace fs = std::filesystem;
     std::error_code ec;
@@ -92,7 +105,7 @@ void checkInsideCaseFile(const std::filesystem::path& caseRoot, const std::files
         p /= part;
         shown /= part;
         if (!fs::is_symlink(fs::symlink_status(p, ec))) continue;
-        const fs::path resolved = fs::weakly_canonical(fs::absolute(p, ec), ec);
+        const fs::path resolved = linkDestination(fs::absolute(p, ec), ec);
         if (!ec && isInside(caseRoot, resolved)) continue;
         const fs::path target = fs::read_symlink(p, ec);
         throw InputError(where, quoteInput(shown.generic_string()) + " is a symbolic link to " +

@@ -22,6 +22,10 @@ std::string readRegularFile(const std::filesystem::path& path, const std::string
 // Whether `p` (absolute, normalised) is `root` or lies below it.
 bool isInside(const std::filesystem::path& root, const std::filesystem::path& p);
 
+// Where the link `p` leads, through chains of links, dangling ones included (weakly_canonical alone stops at a
+// dangling link); `p` itself when it is not a link (canonical). `ec` is set after 40 hops (a loop).
+std::filesystem::path linkDestination(std::filesystem::path p, std::error_code& ec);
+
 // The case folder as absolute path with its symlinks resolved (the case folder itself may be a link): what
 // every case input must resolve below.
 std::filesystem::path caseRootOf(const std::filesystem::path& caseDir);
