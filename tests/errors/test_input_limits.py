@@ -206,6 +206,18 @@ attack("constant/hydroData is a symbolic link to a folder outside the case")(
     lambda: Attack(tb.base(), tb.Loc("constant/hydroData/float"), found=["constant/hydroData", "outside the case"],
                    absent=["TOP-SECRET", "secretKey"], setup=link_outside("constant/hydroData/float", True)))
 
+def link_dangling_outside(rel):
+    def setup(case):
+        p = os.path.join(case, rel)
+        os.remove(p)
+        os.symlink(os.path.join(tempfile.gettempdir(), "oFreq-no-such-folder", os.path.basename(rel)), p)
+    return setup
+
+
+attack("constant/forces is a dangling symbolic link that points outside the case")(
+    lambda: Attack(tb.base(), tb.Loc("constant/forces"), found=["symbolic link to", "outside the case"],
+                   setup=link_dangling_outside("constant/forces")))
+
 # ---- the top-level file --------------------------------------------------------------------------------------
 
 def replace_bodies(make):
