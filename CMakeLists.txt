@@ -56,7 +56,7 @@ target_link_libraries(ofreqWaves PUBLIC ofreqDictionary)
 
 add_library(ofreqAssembly STATIC
   src/assembly/MomentumMatrix.cpp src/assembly/UserForces.cpp src/assembly/HydroMatrices.cpp
-  src/assembly/GlobalSystem.cpp)
+  src/assembly/GlobalSystem.cpp src/assembly/ForceModels.cpp)
 target_link_libraries(ofreqAssembly PUBLIC ofreqModel)
 
 find_package(Threads REQUIRED)

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "assembly/ForceModels.hpp"
 #include "assembly/MomentumMatrix.hpp"
 #include "assembly/UserForces.hpp"
 #include "core/Errors.hpp"
@@ -21,36 +22,14 @@ GlobalLayout globalLayout(const CaseModel& model) {
     return l;
 }
 
-GlobalAssembler::GlobalAssembler(const CaseModel& model) : model_(model), layout_(globalLayout(model)) {
+GlobalAssembler::GlobalAssembler(const CaseModel& model)
+    : model_(model), layout_(globalLayout(model)), models_(forceModels(model, layout_)) {
     const auto n = layout_.size;
     constant_.assign(static_cast<std::size_t>(model.maxOrder + 1), MatrixX::Zero(n, n));
     constantMagnitude_ = constant_;
-    for (std::size_t i = 0; i < model.bodies.size(); ++i) {
-        const Body& body = model.bodies[i];
-        const Eigen::Index oi = layout_.offset[i];
-        const auto ni = static_cast<Eigen::Index>(body.dofs.size());
-        const UserForceSums sums = sumUserForces(body, model);
-        for (std::size_t v = 0; v < constant_.size(); ++v) {
-            constant_[v].block(oi, oi, ni, ni) += sums.reactive[v];
-            for (const UserForceSums::Cross& c : sums.cross) {
-                const Eigen::Index oj = layout_.offset[c.linkedBody];
-                constant_[v].block(oi, oj, ni, c.orders[v].cols()) += c.orders[v];
-            }
-        }
-        constant_[2].block(oi, oi, ni, ni) += momentumMatrix(body);
-        // The magnitudes term by term: each user force on its own, so that forces that cancel show.
-        for (const ReactiveUserForce& f : body.reactiveForces)
-            for (const OrderMatrix& o : f.orders)
-                constantMagnitude_[static_cast<std::size_t>(o.order)].block(oi, oi, ni, ni) += o.k.cwiseAbs();
-        for (const CrossBodyUserForce& f : body.crossBodyForces)
-            for (const OrderMatrix& o : f.orders)
-                constantMagnitude_[static_cast<std::size_t>(o.order)].block(oi, layout_.offset[f.linkedBody], ni,
-                                                                            o.k.cols()) += o.k.cwiseAbs();
-        constantMagnitude_[2].block(oi, oi, ni, ni) += momentumMatrix(body).cwiseAbs();
-    }
+    for (const auto& m : models_) m->addConstant(constant_, constantMagnitude_);
     for (const MatrixX& m : constantMagnitude_)
         if (!m.allFinite()) reportNonFiniteConstant();
-    for (const HydroDatabase& db : model.hydro) directionBrackets_.push_back(directionBrackets(db, model.control.directions));
 }
 
 FrequencySystem GlobalAssembler::workspace() const {
@@ -81,40 +60,7 @@ void GlobalAssembler::assembleOrders(double omega, FrequencySystem& ws, bool act
     if (active)
         for (std::size_t v = 0; v < constant_.size(); ++v) ws.magnitude[v] = constantMagnitude_[v];
     if (active) ws.active.setZero();
-    for (std::size_t i = 0; i < model_.bodies.size(); ++i) {
-        const Body& body = model_.bodies[i];
-        const Eigen::Index oi = layout_.offset[i];
-        const auto ni = static_cast<Eigen::Index>(body.dofs.size());
-        if (active) {
-            VectorXc user(ni);
-            sumUserActive(body, omega, user);
-            ws.active.middleRows(oi, ni).colwise() += user;
-        }
-        if (body.hydro < 0) continue;
-        const auto h = static_cast<std::size_t>(body.hydro);
-        static const std::vector<HeadingSource> noDirections;
-        hydroMatrices(model_.hydro[h], body.hydroIndex, omega, active ? directionBrackets_[h] : noDirections, ws.hydro);
-        ws.reactive[0].block(oi, oi, ni, ni) += ws.hydro.stiffness;
-        ws.reactive[1].block(oi, oi, ni, ni) += ws.hydro.damping;
-        ws.reactive[2].block(oi, oi, ni, ni) += ws.hydro.addedMass;
-        if (active) {
-            ws.active.middleRows(oi, ni) += ws.hydro.excitation;
-            ws.magnitude[0].block(oi, oi, ni, ni) += ws.hydro.stiffness.cwiseAbs();
-            ws.magnitude[1].block(oi, oi, ni, ni) += ws.hydro.damping.cwiseAbs();
-            ws.magnitude[2].block(oi, oi, ni, ni) += ws.hydro.addedMass.cwiseAbs();
-        }
-    }
-    for (const HydroCrossLink& link : model_.hydroLinks) {
-        const Body& owner = model_.bodies[link.owner];
-        const Body& linked = model_.bodies[link.linked];
-        const HydroDatabase& db = model_.hydro[static_cast<std::size_t>(owner.hydro)];
-        hydroCross(db, db.crossBody[link.block], owner.hydroIndex, linked.hydroIndex, omega, ws.cross);
-        const Eigen::Index oi = layout_.offset[link.owner], oj = layout_.offset[link.linked];
-        for (std::size_t v = 0; v < 3; ++v) {
-            ws.reactive[v].block(oi, oj, ws.cross[v].rows(), ws.cross[v].cols()) += ws.cross[v];
-            if (active) ws.magnitude[v].block(oi, oj, ws.cross[v].rows(), ws.cross[v].cols()) += ws.cross[v].cwiseAbs();
-        }
-    }
+    for (const auto& m : models_) m->addAtFrequency(omega, ws, active);
 }
 
 namespace {

@@ -1,9 +1,11 @@
 #pragma once
 // Seed sections 5 and 6: the global matrices of all bodies, per derivative order, and their sum.
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "assembly/ForceModel.hpp"
 #include "assembly/HydroMatrices.hpp"
 #include "model/CaseModel.hpp"
 
@@ -33,16 +35,20 @@ struct FrequencySystem {
 
 class GlobalAssembler {
 public:
-    // Everything that does not depend on frequency is assembled here once: the user reactive and cross-body
-    // sums (eq. 2.7, 2.8) placed per eq. 5.1, and the momentum matrices (eq. 5.2) added per eq. 5.3.
+    // Everything that does not depend on frequency is assembled here once, from every force model
+    // (forceModels(): the user reactive and cross-body sums, eq. 2.7, 2.8, placed per eq. 5.1, and the momentum
+    // matrices, eq. 5.2, added per eq. 5.3). The models refer to this object's layout: it is neither copied nor
+    // moved.
     explicit GlobalAssembler(const CaseModel& model);
+    GlobalAssembler(const GlobalAssembler&) = delete;
+    GlobalAssembler& operator=(const GlobalAssembler&) = delete;
 
     const GlobalLayout& layout() const { return layout_; }
     int maxOrder() const { return static_cast<int>(constant_.size()) - 1; }
     FrequencySystem workspace() const;
 
-    // Eq. 5.1-5.4 at omega: the constant part plus the hydrodynamic matrices (eq. 3.1-3.5) and the active
-    // forces (eq. 2.6); then eq. 6.1 into ws.total, and the term magnitudes into ws.termMagnitude. A coefficient
+    // Eq. 5.1-5.4 at omega: the constant part plus every force model's terms at omega (the hydrodynamic
+    // matrices, eq. 3.1-3.5, and the active forces, eq. 2.6); then eq. 6.1 into ws.total, and the term magnitudes into ws.termMagnitude. A coefficient
     // that is not finite (an input that overflows, such as a frequency of 1e300 rad/s squared) is an InputError
     // naming the input that caused it.
     void assemble(double omega, FrequencySystem& ws) const;
@@ -65,7 +71,7 @@ private:
     GlobalLayout layout_;
     std::vector<MatrixX> constant_;                       // [v], global
     std::vector<MatrixX> constantMagnitude_;              // [v], global: sum of |K_v| over the constant terms
-    std::vector<std::vector<HeadingSource>> directionBrackets_;  // per database
+    std::vector<std::unique_ptr<ForceModel>> models_;
 };
 
 // Eq. 6.1: [F_React] = sum_v [F_React]_v (i omega)^v.
