@@ -44,6 +44,13 @@ def copy_inputs(run, case):
                 continue
             os.makedirs(os.path.join(case, os.path.dirname(rel)), exist_ok=True)
             shutil.copy2(os.path.join(TOP, source, rel), os.path.join(case, rel))
+    for dest, source in run.get("inputs", {}).items():  # importer inputs, so that outputs name them relatively
+        if os.path.isfile(os.path.join(TOP, source)):
+            shutil.copy2(os.path.join(TOP, source), os.path.join(case, dest))
+            continue
+        for rel in tracked_files(source):
+            os.makedirs(os.path.join(case, dest, os.path.dirname(rel)), exist_ok=True)
+            shutil.copy2(os.path.join(TOP, source, rel), os.path.join(case, dest, rel))
     if "overlay" in run:
         shutil.copytree(os.path.join(HERE, run["overlay"]), case, dirs_exist_ok=True)
 
@@ -69,7 +76,7 @@ def run_case(run, bin_dir, work):
     before = snapshot(case)
     for step in run["steps"]:
         cmd = [os.path.join(bin_dir, step[0])]
-        cmd += [os.path.join(TOP, a[2:]) if a.startswith("@/") else a for a in step[1:]]
+        cmd += step[1:]
         p = subprocess.run(cmd, cwd=case, capture_output=True, text=True, timeout=1800)
         with open(os.path.join(case, "log." + step[0]), "w") as f:
             f.write(p.stdout + p.stderr)

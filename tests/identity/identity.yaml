@@ -5,9 +5,10 @@
 # themselves are proved right by the tests that check them (the regression cases, the tutorials' checks, the
 # importers' validations). Usage: check_identity.py --bin BUILD [--work DIR] [--write] [--only NAME].
 #
-# A run: `copy` folders (git-tracked files, without frequency folders, postProcessing/, reference/ and logs)
-# into the case, then an optional `overlay` folder of this directory, then `steps`, each an application of
-# BUILD and its arguments, run in the case; an argument starting with "@/" is a path from the project's top.
+# A run: `copy` a folder (git-tracked files, without frequency folders, postProcessing/, reference/ and logs)
+# into the case, then its `inputs` (below), then an optional `overlay` folder of this directory, then `steps`,
+# each an application of BUILD and its arguments, run in the case. Nothing in an output may depend on where the
+# project or the case lies (CI runs in another folder): a step names its inputs relative to the case.
 runs:
   - name: cases/singleBody
     copy: cases/singleBody
@@ -42,21 +43,29 @@ runs:
     copy: tutorials/oFreq/twoBody
     overlay: everyOutput
     steps: [[oFreq]]
+  # The importers' inputs are copied into the case (`inputs`: name in the case -> path from the project's top) and
+  # named relatively, as a tutorial does: the importers write the path they were given into their outputs.
   - name: import/nemoh/singleBody
-    steps: [[nemohToOFreq, -case, ., "@/tests/importers/nemoh/data/singleBody"]]
+    inputs: {nemoh: tests/importers/nemoh/data/singleBody}
+    steps: [[nemohToOFreq, -case, ., nemoh]]
   - name: import/nemoh/twoBodies
-    steps: [[nemohToOFreq, -case, ., "@/tests/importers/nemoh/data/twoBodies"]]
+    inputs: {nemoh: tests/importers/nemoh/data/twoBodies}
+    steps: [[nemohToOFreq, -case, ., nemoh]]
   - name: import/aqwa/box1
-    steps: [[aqwaToOFreq, -case, ., -body, box, "@/tests/importers/aqwa/data/ANALYSIS.LIS"]]
+    inputs: {ANALYSIS.LIS: tests/importers/aqwa/data/ANALYSIS.LIS}
+    steps: [[aqwaToOFreq, -case, ., -body, box, ANALYSIS.LIS]]
   - name: import/capytaine/sphere
-    steps: [[capytaineToOFreq, -case, ., "@/tests/importers/capytaine/data/sphere.nc"]]
+    inputs: {sphere.nc: tests/importers/capytaine/data/sphere.nc}
+    steps: [[capytaineToOFreq, -case, ., sphere.nc]]
   - name: import/capytaine/barge
-    steps: [[capytaineToOFreq, -case, ., "@/tests/importers/capytaine/data/barge.nc"]]
+    inputs: {barge.nc: tests/importers/capytaine/data/barge.nc}
+    steps: [[capytaineToOFreq, -case, ., barge.nc]]
   - name: import/capytaine/twoCylinders
-    steps: [[capytaineToOFreq, -case, ., "@/tests/importers/capytaine/data/twoCylinders.nc"]]
+    inputs: {twoCylinders.nc: tests/importers/capytaine/data/twoCylinders.nc}
+    steps: [[capytaineToOFreq, -case, ., twoCylinders.nc]]
   - name: import/capytaine/bargeSurgeHeavePitch
-    steps: [[capytaineToOFreq, -case, ., "@/tests/importers/capytaine/data/bargeSurgeHeavePitch.nc",
-               -referencePoint, "(0.5 0 0)"]]
+    inputs: {bargeSurgeHeavePitch.nc: tests/importers/capytaine/data/bargeSurgeHeavePitch.nc}
+    steps: [[capytaineToOFreq, -case, ., bargeSurgeHeavePitch.nc, -referencePoint, "(0.5 0 0)"]]
   - name: import/capytaine/halfSymmetric
-    steps: [[capytaineToOFreq, -case, ., "@/tests/importers/capytaine/symmetry/half.nc", -body, hull,
-               -referencePoint, "(0.5 0 -0.1)", -symmetry, xz]]
+    inputs: {half.nc: tests/importers/capytaine/symmetry/half.nc}
+    steps: [[capytaineToOFreq, -case, ., half.nc, -body, hull, -referencePoint, "(0.5 0 -0.1)", -symmetry, xz]]
