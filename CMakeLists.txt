@@ -1,13 +1,20 @@
 cmake_minimum_required(VERSION 3.16)
 project(oFreq VERSION 0.1.0 LANGUAGES CXX)
+# CMake 3.22+: honour CXX_EXTENSIONS OFF although the compiler's default standard already satisfies cxx_std_17
+# (g++ defaults to gnu++17), so that the build is -std=c++17 as before.
+if(POLICY CMP0128)
+  cmake_policy(SET CMP0128 NEW)
+endif()
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# ISO C++ (-std=c++17, not gnu++17): the default of every target's CXX_EXTENSIONS property, which an interface
+# target cannot carry. The standard itself and the warnings are ofreqBuildOptions' (below).
 set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
-add_compile_options(-Wall -Wextra -Wpedantic)
+# Every executable (oFreq, the importers, the test programs) in build/, where the tests, bin/tools/RunFunctions
+# and tests/identity look for them; the libFuzzer targets choose build/fuzz themselves.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # CI's second build: AddressSanitizer and UndefinedBehaviorSanitizer, undefined behaviour fatal. Run its unit,
 # bad-input and fuzz tests with `ctest -L sanitize` (.ci/run does).
@@ -32,24 +39,34 @@ endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
-# One library per module; data flows one way:
-# dictionary -> model (with hydro) -> assembly -> solver -> writers.
-# What every module uses: errors, aliases, quoting input in messages, reading input files at the trust boundary.
+# The C++ standard and the warnings of everything built here, through ofreqCore (which every target links).
+add_library(ofreqBuildOptions INTERFACE)
+target_compile_features(ofreqBuildOptions INTERFACE cxx_std_17)
+target_compile_options(ofreqBuildOptions INTERFACE -Wall -Wextra -Wpedantic)
+
+# One library per module (docs/developing.md, "Module map"); each links PUBLIC exactly the modules it may
+# include, and ctest includeGraph (tests/layering) fails on an #include outside that graph. Data flows one way:
+# dictionary -> case model (hydro, model) -> assembly -> solver -> postprocessing -> writers.
+# What every module uses: errors, aliases, DOFs, number formatting, quoting input in messages, reading input
+# files at the trust boundary, the log, the one write transaction.
 add_library(ofreqCore STATIC src/core/Text.cpp src/core/RegularFile.cpp src/core/Names.cpp src/core/CaseLock.cpp
-  src/core/CaseTransaction.cpp src/core/Log.cpp)
+  src/core/CaseTransaction.cpp src/core/Log.cpp src/core/Dofs.cpp src/core/NumberFormat.cpp)
 target_include_directories(ofreqCore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(ofreqCore PUBLIC Eigen3::Eigen)
+target_link_libraries(ofreqCore PUBLIC Eigen3::Eigen ofreqBuildOptions)
 target_compile_definitions(ofreqCore PUBLIC OFREQ_VERSION="${PROJECT_VERSION}")
 
 add_library(ofreqDictionary STATIC
   src/dictionary/Lexer.cpp src/dictionary/Dictionary.cpp src/dictionary/Parser.cpp
-  src/dictionary/ValueReader.cpp)
+  src/dictionary/ValueReader.cpp src/dictionary/DofList.cpp)
 target_link_libraries(ofreqDictionary PUBLIC ofreqCore)
 
+# The hydrodynamic database (constant/hydroData): reading, interpolation, symmetry.
+add_library(ofreqHydro STATIC src/hydro/HydroDatabase.cpp src/hydro/Interpolation.cpp src/hydro/Symmetry.cpp)
+target_link_libraries(ofreqHydro PUBLIC ofreqDictionary)
+
 add_library(ofreqModel STATIC
-  src/model/Dofs.cpp src/model/Control.cpp src/model/Bodies.cpp src/model/Forces.cpp
-  src/model/CaseModel.cpp src/hydro/HydroDatabase.cpp src/hydro/Interpolation.cpp src/hydro/Symmetry.cpp)
-target_link_libraries(ofreqModel PUBLIC ofreqDictionary)
+  src/model/Control.cpp src/model/Bodies.cpp src/model/Forces.cpp src/model/CaseModel.cpp)
+target_link_libraries(ofreqModel PUBLIC ofreqHydro)
 
 add_library(ofreqWaves STATIC src/waves/Spectrum.cpp src/waves/SeaState.cpp)
 target_link_libraries(ofreqWaves PUBLIC ofreqDictionary)
@@ -68,7 +85,7 @@ add_library(ofreqPost STATIC src/postprocessing/Points.cpp src/postprocessing/Fo
   src/postprocessing/NaturalFrequencies.cpp src/postprocessing/Power.cpp src/postprocessing/Statistics.cpp)
 target_link_libraries(ofreqPost PUBLIC ofreqAssembly ofreqWaves)
 
-add_library(ofreqWriters STATIC src/writers/TimeName.cpp src/writers/NumberFormat.cpp
+add_library(ofreqWriters STATIC src/writers/TimeName.cpp
   src/writers/ResponseWriter.cpp src/writers/CaseOutput.cpp src/writers/PostWriters.cpp)
 target_link_libraries(ofreqWriters PUBLIC ofreqPost)
 
@@ -80,7 +97,7 @@ target_link_libraries(oFreqDiff PRIVATE ofreqDictionary)
 
 # BEM importers: the shared writer of native hydroData/bodies/forces, and one utility per BEM code.
 add_library(ofreqImport STATIC src/importers/ImportedCase.cpp src/importers/TextFile.cpp)
-target_link_libraries(ofreqImport PUBLIC ofreqAssembly ofreqWriters)
+target_link_libraries(ofreqImport PUBLIC ofreqHydro)
 foreach(app wamitToOFreq capytaineToOFreq nemohToOFreq aqwaToOFreq)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/apps/${app}/CMakeLists.txt)
     add_subdirectory(src/apps/${app})

@@ -17,6 +17,12 @@ add_test(NAME randomCases
 
 set_tests_properties(badInput PROPERTIES LABELS "badInput;sanitize")
 
+# The module graph of docs/developing.md: no #include in src/ climbs or crosses outside it; the self-test plants
+# such includes in a copy of src/ and expects each reported.
+add_test(NAME includeGraph COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_includes.py)
+add_test(NAME includeGraphSelftest
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_includes.py --selftest)
+
 # Reference cases in cases/, listed with their tolerances in tests/regression.yaml.
 add_test(NAME regression
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression.py

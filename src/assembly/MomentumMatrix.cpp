@@ -2,12 +2,6 @@
 
 namespace ofreq {
 
-Matrix3 crossProductMatrix(const Vector3& r) {
-    Matrix3 s;
-    s << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
-    return s;
-}
-
 MatrixX momentumMatrix(const Body& body) {
     const Vector3 r = body.centreOfMass - body.referencePoint;
     const Matrix3 s = crossProductMatrix(r);

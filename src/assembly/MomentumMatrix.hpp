@@ -1,4 +1,5 @@
 #pragma once
+#include "core/CrossProduct.hpp"
 #include "model/CaseModel.hpp"
 
 namespace ofreq {
@@ -9,7 +10,5 @@ namespace ofreq {
 // (kg, kg m, kg m^2), restricted to the body's DOFs in the body's order. With r = 0 it is the seed's
 // diag(m, m, m) plus the inertia tensor.
 MatrixX momentumMatrix(const Body& body);
-
-Matrix3 crossProductMatrix(const Vector3& r);
 
 }  // namespace ofreq

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <tuple>
 
+#include "dictionary/DofList.hpp"
 #include "dictionary/ValueReader.hpp"
 
 namespace ofreq {

@@ -3,10 +3,10 @@
 #include <string>
 #include <vector>
 
+#include "core/Dofs.hpp"
 #include "core/Types.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "hydro/Symmetry.hpp"
-#include "model/Dofs.hpp"
 
 namespace ofreq {
 

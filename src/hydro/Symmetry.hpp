@@ -7,9 +7,9 @@
 #include <string_view>
 #include <vector>
 
+#include "core/Dofs.hpp"
 #include "core/Types.hpp"
 #include "hydro/Interpolation.hpp"
-#include "model/Dofs.hpp"
 
 namespace ofreq {
 

@@ -7,10 +7,10 @@
 #include <stdexcept>
 #include <utility>
 
-#include "assembly/MomentumMatrix.hpp"
+#include "core/CrossProduct.hpp"
 #include "core/Errors.hpp"
+#include "core/NumberFormat.hpp"
 #include "core/Text.hpp"
-#include "writers/NumberFormat.hpp"
 
 namespace ofreq::import {
 namespace fs = std::filesystem;

@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <array>
 
+#include "dictionary/DofList.hpp"
 #include "dictionary/ValueReader.hpp"
 
 namespace ofreq {

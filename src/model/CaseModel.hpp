@@ -6,10 +6,10 @@
 #include <unordered_map>
 #include <vector>
 
+#include "core/Dofs.hpp"
 #include "core/Types.hpp"
 #include "hydro/HydroDatabase.hpp"
 #include "model/Control.hpp"
-#include "model/Dofs.hpp"
 
 namespace ofreq {
 

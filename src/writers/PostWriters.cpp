@@ -5,7 +5,7 @@
 #include <functional>
 
 #include "core/Errors.hpp"
-#include "writers/NumberFormat.hpp"
+#include "core/NumberFormat.hpp"
 
 namespace ofreq {
 

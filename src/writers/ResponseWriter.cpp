@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "writers/NumberFormat.hpp"
+#include "core/NumberFormat.hpp"
 
 namespace ofreq {
 

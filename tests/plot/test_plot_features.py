@@ -32,8 +32,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(os.path.dirname(HERE))
 PLOT = os.path.join(TOP, "bin", "oFreqPlot")
 TUTORIAL = os.path.join(TOP, "tutorials", "oFreq", "twoBody")
-sys.path.insert(0, os.path.join(TOP, "tests", "python"))
-import foamdict  # noqa: E402
+sys.path.insert(0, os.path.join(TOP, "python"))
+from ofreq import foamdict  # noqa: E402
 
 BIN = None
 WORK = None

@@ -37,7 +37,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-import foamdict
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from ofreq import foamdict  # noqa: E402
 
 DOF_NAMES = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 ORDER_ALIASES = {"stiffness": 0, "damping": 1, "mass": 2}

@@ -31,8 +31,9 @@ import sys
 
 import numpy as np
 
-import eom_reference as ref
-import foamdict
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import eom_reference as ref  # noqa: E402
+from ofreq import foamdict  # noqa: E402
 
 
 def apply_mutation(name: str) -> None:

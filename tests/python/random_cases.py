@@ -50,9 +50,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-import eom_reference as ref
-import foamdict
-from foamdict import Raw
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import eom_reference as ref  # noqa: E402
+from ofreq import foamdict  # noqa: E402
+from ofreq.foamdict import Raw  # noqa: E402
 
 DOFS = ref.DOF_NAMES
 RTOL = 1e-9

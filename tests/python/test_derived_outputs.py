@@ -24,8 +24,9 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, "..", "..", "python"))
 import eom_reference as ref  # noqa: E402
-import foamdict  # noqa: E402
+from ofreq import foamdict  # noqa: E402
 
 TOP = os.path.dirname(os.path.dirname(HERE))
 POINTS = {"bridge": ("barge", np.array([10.0, 5.0, 8.0])), "buoyTop": ("buoy", np.array([20.0, 0.0, 3.0]))}

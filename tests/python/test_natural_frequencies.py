@@ -24,7 +24,8 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-import foamdict  # noqa: E402
+sys.path.insert(0, os.path.join(HERE, "..", "..", "python"))
+from ofreq import foamdict  # noqa: E402
 from smallcase import Checks  # noqa: E402
 
 HEADER = "FoamFile { version 2.0; format ascii; class dictionary; object %s; }\n"

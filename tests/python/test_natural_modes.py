@@ -41,7 +41,8 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-import foamdict  # noqa: E402
+sys.path.insert(0, os.path.join(HERE, "..", "..", "python"))
+from ofreq import foamdict  # noqa: E402
 from eom_reference import rigid_body_mass_matrix  # noqa: E402  (issue 2's rigid-body mass matrix)
 from smallcase import Checks  # noqa: E402
 

@@ -19,8 +19,9 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, "..", "..", "python"))
 import eom_reference as ref  # noqa: E402
-import foamdict  # noqa: E402
+from ofreq import foamdict  # noqa: E402
 
 H = "FoamFile { version 2.0; format ascii; class dictionary; object %s; }\n"
 C, C1, RHO, G = 300.0, 40.0, 1000.0, 9.81

@@ -10,15 +10,17 @@ from __future__ import annotations
 
 import io
 import os
+import sys
 import contextlib
 import tempfile
 import unittest
 
 import numpy as np
 
-import eom_reference as ref
-import foamdict
-import random_cases
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import eom_reference as ref  # noqa: E402
+from ofreq import foamdict  # noqa: E402
+import random_cases  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 FAKE = os.path.join(HERE, "fake_ofreq.py")

@@ -33,7 +33,8 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-import foamdict  # noqa: E402
+sys.path.insert(0, os.path.join(HERE, "..", "..", "python"))
+from ofreq import foamdict  # noqa: E402
 from smallcase import Checks, log_values, ofreq_argument, run, write, written  # noqa: E402
 
 TOP = os.path.dirname(os.path.dirname(HERE))

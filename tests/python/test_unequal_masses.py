@@ -22,8 +22,9 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, "..", "..", "python"))
 import eom_reference as ref  # noqa: E402
-import foamdict  # noqa: E402
+from ofreq import foamdict  # noqa: E402
 from smallcase import Checks, ofreq_argument, run, write  # noqa: E402
 
 

@@ -7,10 +7,10 @@
 #include <sstream>
 
 #include "TestSupport.hpp"
+#include "core/NumberFormat.hpp"
 #include "dictionary/Parser.hpp"
 #include "dictionary/ValueReader.hpp"
 #include "writers/CaseOutput.hpp"
-#include "writers/NumberFormat.hpp"
 #include "writers/ResponseWriter.hpp"
 #include "writers/TimeName.hpp"
 

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <numeric>
 
+#include "core/NumberFormat.hpp"
+#include "importers/WaveNumber.hpp"
 #include "importers/aqwa/AqwaConventions.hpp"
-#include "importers/aqwa/WaveNumber.hpp"
-#include "writers/NumberFormat.hpp"
 
 namespace ofreq::import::aqwa {
 namespace {

@@ -5,8 +5,8 @@
 #include <optional>
 #include <string>
 
+#include "core/NumberFormat.hpp"
 #include "core/Text.hpp"
-#include "writers/NumberFormat.hpp"
 
 namespace ofreq::import::aqwa {
 namespace {

@@ -8,9 +8,9 @@
 #include <string_view>
 #include <vector>
 
+#include "core/Dofs.hpp"
 #include "core/Errors.hpp"
 #include "core/Types.hpp"
-#include "model/Dofs.hpp"
 
 namespace ofreq::import::capytaine {
 

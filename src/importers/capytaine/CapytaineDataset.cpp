@@ -6,13 +6,13 @@
 #include <set>
 #include <tuple>
 
+#include "core/NumberFormat.hpp"
 #include "core/RegularFile.hpp"
 #include "core/Text.hpp"
 #include "importers/capytaine/Conventions.hpp"
 #include "importers/capytaine/IsolatedRead.hpp"
 #include "importers/capytaine/LabelledArray.hpp"
 #include "importers/capytaine/NetcdfHeader.hpp"
-#include "writers/NumberFormat.hpp"
 
 namespace ofreq::import::capytaine {
 

@@ -6,10 +6,10 @@
 #include <stdexcept>
 
 #include "core/Names.hpp"
+#include "core/NumberFormat.hpp"
 #include "importers/capytaine/BodyLayout.hpp"
 #include "importers/capytaine/Conventions.hpp"
 #include "importers/capytaine/MassMatrixSplit.hpp"
-#include "writers/NumberFormat.hpp"
 
 namespace ofreq::import::capytaine {
 

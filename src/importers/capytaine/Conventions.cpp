@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "writers/NumberFormat.hpp"
+#include "core/NumberFormat.hpp"
 
 namespace ofreq::import::capytaine {
 

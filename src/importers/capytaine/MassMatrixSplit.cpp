@@ -3,7 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <stdexcept>
 
-#include "writers/NumberFormat.hpp"
+#include "core/NumberFormat.hpp"
 
 namespace ofreq::import::capytaine {
 

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "core/Dofs.hpp"
 #include "core/Types.hpp"
-#include "model/Dofs.hpp"
 
 namespace ofreq::import::capytaine {
 

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
+#include "core/NumberFormat.hpp"
 #include "core/Text.hpp"
-#include "writers/NumberFormat.hpp"
 
 namespace ofreq::import::nemoh {
 namespace {

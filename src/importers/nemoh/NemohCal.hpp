@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "core/Dofs.hpp"
 #include "core/Types.hpp"
 #include "importers/TextFile.hpp"
-#include "model/Dofs.hpp"
 
 namespace ofreq::import::nemoh {
 

@@ -8,13 +8,13 @@
 #include <set>
 
 #include "core/Names.hpp"
+#include "core/NumberFormat.hpp"
 #include "core/Text.hpp"
-#include "importers/aqwa/WaveNumber.hpp"
+#include "importers/WaveNumber.hpp"
 #include "importers/nemoh/NemohCal.hpp"
 #include "importers/nemoh/NemohConventions.hpp"
 #include "importers/nemoh/NemohMatrix.hpp"
 #include "importers/nemoh/NemohTec.hpp"
-#include "writers/NumberFormat.hpp"
 
 namespace ofreq::import::nemoh {
 namespace fs = std::filesystem;

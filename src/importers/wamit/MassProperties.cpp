@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "assembly/MomentumMatrix.hpp"
-#include "writers/NumberFormat.hpp"
+#include "core/CrossProduct.hpp"
+#include "core/NumberFormat.hpp"
 
 namespace ofreq::wamit {
 

@@ -9,7 +9,7 @@
 //   damping      B_ij = Bbar_ij rho omega L^k,     k = 3 + n(i, j)   (N s/m, N s, N m s)
 //   excitation   X_i  = Xbar_i rho g L^m,          m = 2 + n(i)      (N/m, N m/m, per unit wave amplitude)
 //   restoring    C_ij = Cbar_ij rho g L^k,         k = 2 + n(i, j)   (N/m, N, N m)
-#include "model/Dofs.hpp"
+#include "core/Dofs.hpp"
 
 namespace ofreq::wamit {
 

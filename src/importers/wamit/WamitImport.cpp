@@ -5,6 +5,7 @@
 #include <memory>
 #include <tuple>
 
+#include "core/NumberFormat.hpp"
 #include "importers/TextFile.hpp"
 #include "importers/wamit/BodySplit.hpp"
 #include "importers/wamit/ExcitationFile.hpp"
@@ -18,7 +19,6 @@
 #include "importers/wamit/OutFile.hpp"
 #include "importers/wamit/RadiationFile.hpp"
 #include "importers/wamit/RunConfig.hpp"
-#include "writers/NumberFormat.hpp"
 
 namespace ofreq::wamit {
 namespace fs = std::filesystem;

@@ -8,10 +8,10 @@
 #include <fstream>
 
 #include "core/Errors.hpp"
+#include "importers/WaveNumber.hpp"
 #include "importers/aqwa/AqwaConventions.hpp"
 #include "importers/aqwa/AqwaImport.hpp"
 #include "importers/aqwa/AqwaListing.hpp"
-#include "importers/aqwa/WaveNumber.hpp"
 
 using namespace ofreq;
 using namespace ofreq::import;

@@ -26,8 +26,8 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.normpath(os.path.join(HERE, "../../.."))
-sys.path.insert(0, os.path.join(TOP, "tests", "python"))
-import foamdict  # noqa: E402
+sys.path.insert(0, os.path.join(TOP, "python"))
+from ofreq import foamdict  # noqa: E402
 
 RTOL = 1e-9
 FLOOR = 1e-3

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "assembly/MomentumMatrix.hpp"
+#include "core/CrossProduct.hpp"
 #include "core/Errors.hpp"
 #include "dictionary/Parser.hpp"
 #include "importers/ImportedCase.hpp"

@@ -8,7 +8,7 @@
 #include <fstream>
 
 #include "core/Errors.hpp"
-#include "importers/aqwa/WaveNumber.hpp"
+#include "importers/WaveNumber.hpp"
 #include "importers/nemoh/NemohCal.hpp"
 #include "importers/nemoh/NemohConventions.hpp"
 #include "importers/nemoh/NemohImport.hpp"

@@ -37,8 +37,8 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 SOURCE = os.path.abspath(os.path.join(HERE, "..", "..", ".."))
 sys.dont_write_bytecode = True  # leave no __pycache__ in the source tree
-sys.path.insert(0, os.path.join(SOURCE, "tests", "python"))
-import foamdict  # noqa: E402
+sys.path.insert(0, os.path.join(SOURCE, "python"))
+from ofreq import foamdict  # noqa: E402
 
 CASES = {"wamit": "RM3wamit", "capytaine": "RM3capytaine"}
 IMPORTERS = {"wamit": "wamitToOFreq", "capytaine": "capytaineToOFreq"}

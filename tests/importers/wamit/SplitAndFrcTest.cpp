@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "WamitTestSupport.hpp"
-#include "assembly/MomentumMatrix.hpp"
+#include "core/CrossProduct.hpp"
 #include "importers/wamit/BodySplit.hpp"
 #include "importers/wamit/CommandLine.hpp"
 #include "importers/wamit/ExcitationFile.hpp"

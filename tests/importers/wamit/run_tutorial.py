@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Runs tutorials/oFreq/RM3wamit/Allrun as a user would, in a copy laid out like the source tree (bin/tools,
-tests/python and the tutorial copied, build/ pointing at the binaries under test), so the sources stay clean.
+python/, tests/python and the tutorial copied, build/ pointing at the binaries under test), so the sources stay clean.
 
     run_tutorial.py --source PROJECT_DIR --bin BUILD_DIR --work DIR
 
@@ -22,8 +22,9 @@ def main():
     shutil.rmtree(a.work, ignore_errors=True)
     os.makedirs(a.work)
     shutil.copytree(os.path.join(a.source, "bin"), os.path.join(a.work, "bin"))
-    shutil.copytree(os.path.join(a.source, "tests", "python"), os.path.join(a.work, "tests", "python"),
-                    ignore=shutil.ignore_patterns("__pycache__"))
+    for folder in ("python", os.path.join("tests", "python")):
+        shutil.copytree(os.path.join(a.source, folder), os.path.join(a.work, folder),
+                        ignore=shutil.ignore_patterns("__pycache__"))
     tutorial = os.path.join(a.work, "tutorials", "oFreq", "RM3wamit")
     shutil.copytree(os.path.join(a.source, "tutorials", "oFreq", "RM3wamit"), tutorial,
                     ignore=shutil.ignore_patterns("log.*", "hydroData", "postProcessing", "[0-9]*"))

@@ -124,8 +124,8 @@ def main(case):
     p1 = np.array([0.5 * PTO * w * w * abs(x["float"][w]["heave"] - x["spar"][w]["heave"]) ** 2 for w in omegas])
     expected = np.trapezoid(2 * norm * jonswap(omegas) * p1, omegas)
     flux = np.trapezoid(RHO * G * G * norm * jonswap(omegas) / (2 * omegas), omegas)
-    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "tests", "python"))
-    import foamdict
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "python"))
+    from ofreq import foamdict
     d = foamdict.parse_file(os.path.join(case, "postProcessing", "statistics", "operational", "power"))
     got = {"energyFlux": d["energyFlux"], "power": d["pto"]["power"], "captureWidth": d["pto"]["captureWidth"]}
     check(abs(got["power"] - expected) <= 1e-6 * expected,

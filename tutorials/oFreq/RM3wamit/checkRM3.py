@@ -22,7 +22,8 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "tests", "python"))
-import foamdict  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "python"))
+from ofreq import foamdict  # noqa: E402
 import random_cases  # noqa: E402
 
 RHO, G, C_PTO = 1000.0, 9.81, 1.2e6

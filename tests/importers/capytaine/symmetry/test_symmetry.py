@@ -32,8 +32,8 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.normpath(os.path.join(HERE, "../../../.."))
-sys.path.insert(0, os.path.join(TOP, "tests", "python"))
-import foamdict  # noqa: E402
+sys.path.insert(0, os.path.join(TOP, "python"))
+from ofreq import foamdict  # noqa: E402
 
 RTOL = 1e-9
 FLOOR = 1e-3      # entries below FLOOR x the largest of their kind (scale_key) compare absolutely: round-off,

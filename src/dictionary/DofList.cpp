@@ -1,20 +1,8 @@
-#include "model/Dofs.hpp"
+#include "dictionary/DofList.hpp"
 
 #include "dictionary/ValueReader.hpp"
 
 namespace ofreq {
-
-std::optional<Dof> parseDof(std::string_view name) {
-    for (std::size_t i = 0; i < dofNames.size(); ++i)
-        if (dofNames[i] == name) return static_cast<Dof>(i);
-    return std::nullopt;
-}
-
-int findDof(const std::vector<Dof>& dofs, Dof d) {
-    for (std::size_t i = 0; i < dofs.size(); ++i)
-        if (dofs[i] == d) return static_cast<int>(i);
-    return -1;
-}
 
 std::vector<Dof> readDofList(const dict::Entry& e) {
     dict::ValueReader r(e);
@@ -24,7 +12,9 @@ std::vector<Dof> readDofList(const dict::Entry& e) {
         const dict::Token& t = r.peek();
         const std::string_view w = r.word("a DOF name");
         const auto dof = parseDof(w);
-        if (!dof) r.fail(t, "found the unknown DOF '" + std::string(w) + "', expected surge, sway, heave, roll, pitch or yaw");
+        if (!dof)
+            r.fail(t,
+                   "found the unknown DOF '" + std::string(w) + "', expected surge, sway, heave, roll, pitch or yaw");
         if (findDof(dofs, *dof) >= 0) r.fail(t, "found the DOF " + std::string(w) + " twice, expected each once");
         dofs.push_back(*dof);
     }

@@ -1,4 +1,4 @@
-#include "writers/NumberFormat.hpp"
+#include "core/NumberFormat.hpp"
 
 #include <charconv>
 

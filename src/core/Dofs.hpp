@@ -5,8 +5,6 @@
 #include <string_view>
 #include <vector>
 
-#include "dictionary/Dictionary.hpp"
-
 namespace ofreq {
 
 enum class Dof : int { surge = 0, sway, heave, roll, pitch, yaw };
@@ -20,8 +18,5 @@ inline bool isRotation(Dof d) { return static_cast<int>(d) >= 3; }
 
 // Position of `d` in `dofs`, or -1.
 int findDof(const std::vector<Dof>& dofs, Dof d);
-
-// A non-empty list of distinct DOF names, e.g. (surge heave pitch); an InputError otherwise.
-std::vector<Dof> readDofList(const dict::Entry& e);
 
 }  // namespace ofreq
