@@ -1,6 +1,8 @@
 #pragma once
-// One header of aliases for the Eigen and complex types used throughout oFreq.
-#include <Eigen/Dense>
+// One header of aliases for the Eigen and complex types used throughout oFreq. Eigen/Core only (matrices and
+// their arithmetic): a file that factorises (Eigen/LU), solves an eigenproblem (Eigen/Eigenvalues) or takes a
+// cross product (Eigen/Geometry) includes that module itself, which keeps the other files' build short.
+#include <Eigen/Core>
 #include <complex>
 #include <vector>
 

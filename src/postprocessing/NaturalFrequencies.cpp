@@ -1,6 +1,7 @@
 #include "postprocessing/NaturalFrequencies.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

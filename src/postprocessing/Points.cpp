@@ -1,5 +1,7 @@
 #include "postprocessing/Points.hpp"
 
+#include <Eigen/Geometry>
+
 #include "core/Names.hpp"
 #include "core/Text.hpp"
 #include "dictionary/Parser.hpp"

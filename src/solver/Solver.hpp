@@ -6,6 +6,7 @@
 // N m/rad) do not dominate, and the componentwise condition of the solution with respect to the individual
 // coefficient terms, which sees what equilibration hides: terms that cancel (mass against stiffness at an
 // undamped resonance).
+#include <Eigen/LU>
 #include <string>
 #include <vector>
 

@@ -2,6 +2,7 @@
 // offset reference point), the user force sums (eq. 2.6-2.8), the hydrodynamic matrices (eq. 3.1-3.5), the global
 // assembly (eq. 5.1-5.4) and the sum over derivative orders (eq. 6.1). The case model is built in code, so these
 // tests do not depend on the parser.
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>

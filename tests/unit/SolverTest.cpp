@@ -1,5 +1,6 @@
 // Unit tests of the solver (seed section 7, eq. 7.3 without the inverse): known systems, badly scaled rows,
 // singular systems, several right-hand sides; and one end-to-end check of the singleBody tutorial's known answer.
+#include <Eigen/LU>
 #include <gtest/gtest.h>
 
 #include "TestSupport.hpp"

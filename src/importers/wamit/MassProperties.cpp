@@ -1,5 +1,6 @@
 #include "importers/wamit/MassProperties.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <stdexcept>
 
