@@ -1,10 +1,11 @@
 #include "importers/wamit/MassProperties.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <stdexcept>
 
-#include "assembly/MomentumMatrix.hpp"
-#include "writers/NumberFormat.hpp"
+#include "core/CrossProduct.hpp"
+#include "core/NumberFormat.hpp"
 
 namespace ofreq::wamit {
 
