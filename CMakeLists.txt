@@ -47,7 +47,7 @@ add_library(ofreqDictionary STATIC
 target_link_libraries(ofreqDictionary PUBLIC ofreqCore)
 
 add_library(ofreqModel STATIC
-  src/model/Dofs.cpp src/model/Control.cpp src/model/Bodies.cpp src/model/Forces.cpp
+  src/model/Dofs.cpp src/model/Quantity.cpp src/model/Control.cpp src/model/Bodies.cpp src/model/Forces.cpp
   src/model/CaseModel.cpp src/hydro/HydroDatabase.cpp src/hydro/Interpolation.cpp src/hydro/Symmetry.cpp)
 target_link_libraries(ofreqModel PUBLIC ofreqDictionary)
 

@@ -7,17 +7,6 @@
 
 namespace ofreq {
 
-std::string quantityName(Quantity q) {
-    switch (q.order) {
-        case 0: return "motion";
-        case 1: return "velocity";
-        case 2: return "acceleration";
-        default: return "derivative" + std::to_string(q.order);
-    }
-}
-
-int derivativeOrder(Quantity q) { return q.order; }
-
 namespace {
 
 // `frequencies database;`: the single word database (the grid is taken from the hydroData, see readCase).
@@ -153,19 +142,11 @@ Control readControl(const dict::Dictionary& d, std::vector<std::string>& notes, 
             if (w == "naturalFrequencies") { c.extra.naturalFrequencies = true; continue; }
             if (w == "power") { c.extra.power = true; continue; }
             if (w == "statistics") { c.extra.statistics = true; continue; }
-            int order = -1;
-            if (w == "motion") order = 0;
-            else if (w == "velocity") order = 1;
-            else if (w == "acceleration") order = 2;
-            else if (w.size() > 10 && w.size() <= 12 && w.compare(0, 10, "derivative") == 0 && w[10] != '0') {
-                order = 0;
-                for (std::size_t k = 10; k < w.size(); ++k) order = (w[k] >= '0' && w[k] <= '9') ? order * 10 + (w[k] - '0') : -1000;
-                if (order < 3) order = -1;  // derivative1, derivative2 are spelled velocity, acceleration
-            }
-            if (order < 0)
+            const std::optional<Quantity> q = Quantity::parse(w);
+            if (!q)
                 r.fail(t, "found the unknown output '" + w + "', expected motion, velocity, acceleration, derivative<N> "
                           "(N = 3 to 99), points, forces, power, statistics or naturalFrequencies");
-            c.outputs.push_back(Quantity{order});
+            c.outputs.push_back(*q);
         }
         r.finish();
         if (seen.empty()) throw InputError(e->location(), "found an empty list, expected at least one output");

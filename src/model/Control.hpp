@@ -6,23 +6,9 @@
 #include <vector>
 
 #include "dictionary/Dictionary.hpp"
+#include "model/Quantity.hpp"
 
 namespace ofreq {
-
-// A response quantity: the n-th time derivative of the motion, (i omega)^n X. Named motion (0), velocity (1),
-// acceleration (2) and derivative<n> above.
-struct Quantity {
-    int order = 0;
-    static const Quantity motion, velocity, acceleration;
-    bool operator==(const Quantity& o) const { return order == o.order; }
-    bool operator!=(const Quantity& o) const { return order != o.order; }
-};
-inline constexpr const Quantity Quantity::motion{0};
-inline constexpr const Quantity Quantity::velocity{1};
-inline constexpr const Quantity Quantity::acceleration{2};
-
-std::string quantityName(Quantity q);
-int derivativeOrder(Quantity q);
 
 // The outputs of controlDict that are not response quantities.
 struct OutputSwitches {

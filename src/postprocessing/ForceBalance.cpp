@@ -3,16 +3,13 @@
 #include "assembly/HydroMatrices.hpp"
 #include "assembly/MomentumMatrix.hpp"
 #include "assembly/UserForces.hpp"
+#include "model/Quantity.hpp"
 
 namespace ofreq {
 
 MatrixXc reactiveForce(const std::vector<OrderMatrix>& orders, double omega, const MatrixXc& x) {
     MatrixXc f = MatrixXc::Zero(orders.empty() ? x.rows() : orders.front().k.rows(), x.cols());
-    for (const OrderMatrix& o : orders) {
-        Complex factor(1, 0);
-        for (int v = 0; v < o.order; ++v) factor *= Complex(0, omega);
-        f -= factor * (o.k.cast<Complex>() * x);
-    }
+    for (const OrderMatrix& o : orders) f -= derivativeFactor(o.order, omega) * (o.k.cast<Complex>() * x);
     return f;
 }
 

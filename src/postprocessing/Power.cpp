@@ -6,6 +6,7 @@
 #include "core/Names.hpp"
 #include "dictionary/Parser.hpp"
 #include "dictionary/ValueReader.hpp"
+#include "model/Quantity.hpp"
 #include "postprocessing/ForceBalance.hpp"
 
 namespace ofreq {
@@ -61,7 +62,7 @@ VectorX absorbedPower(const CaseModel& model, const GlobalLayout& layout, const 
     for (std::size_t b = 0; b < model.bodies.size(); ++b) {
         const Body& body = model.bodies[b];
         const MatrixXc xb = motion(b);
-        const MatrixXc v = Complex(0, omega) * xb;
+        const MatrixXc v = Quantity::velocity.factor(omega) * xb;
         for (const ReactiveUserForce& r : body.reactiveForces)
             if (inAbsorber(r.name)) add(v, reactiveForce(r.orders, omega, xb));
         for (const CrossBodyUserForce& c : body.crossBodyForces)

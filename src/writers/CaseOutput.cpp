@@ -82,13 +82,13 @@ std::vector<OutputTarget> responseTargets(const CaseModel& model, const RunResul
     for (std::size_t f = 0; f < folderNames.size(); ++f) {
         OutputTarget t{folderNames[f], {}};
         for (Quantity q : model.control.outputs)
-            t.files.push_back({quantityName(q), [&model, &results, f, q, name = folderNames[f]] {
+            t.files.push_back({q.name(), [&model, &results, f, q, name = folderNames[f]] {
                                    return responseFile(model, results, f, q, name);
                                }});
         targets.push_back(std::move(t));
     }
     for (Quantity q : model.control.outputs) {
-        OutputTarget t{"postProcessing/" + quantityName(q), {}};
+        OutputTarget t{"postProcessing/" + q.name(), {}};
         for (std::size_t b = 0; b < model.bodies.size(); ++b)
             t.files.push_back({model.bodies[b].name + ".dat", [&model, &results, b, q] {
                                    return responseTable(model, results, b, q);

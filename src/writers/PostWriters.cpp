@@ -19,7 +19,7 @@ std::string header(const char* cls, const std::string& location, const std::stri
 MatrixXc pointValues(const CaseModel& model, const RunResults& results, const BodyPoint& p, std::size_t f, Quantity q) {
     const Body& body = model.bodies[p.body];
     const MatrixXc& x = results.motion[f];
-    return responseFactor(q, model.control.frequencies[f]) *
+    return q.factor(model.control.frequencies[f]) *
            pointResponse(p, body, x.middleRows(results.bodyOffset[p.body], static_cast<Eigen::Index>(body.dofs.size())));
 }
 
@@ -54,7 +54,7 @@ void eachCategory(const BodyForces& f, Visit visit) {
 }  // namespace
 
 std::string pointResponseFileName(Quantity q) {
-    std::string n = quantityName(q);
+    std::string n = q.name();
     n[0] = static_cast<char>(n[0] - 'a' + 'A');
     return "point" + n;
 }
@@ -63,9 +63,9 @@ std::string pointResponseFile(const CaseModel& model, const RunResults& results,
                               std::size_t f, Quantity q, const std::string& timeName) {
     const int p = model.control.writePrecision;
     std::string s = header("pointResponse", timeName, pointResponseFileName(q));
-    s += "// oFreq " + quantityName(q) + " of points, x_p = xi + theta x (p - referencePoint), per unit wave amplitude,\n"
+    s += "// oFreq " + q.name() + " of points, x_p = xi + theta x (p - referencePoint), per unit wave amplitude,\n"
          "// time dependence exp(+i omega t); translations of the point along global x y z: ";
-    s += quantityUnits(q).substr(0, quantityUnits(q).find(','));
+    s += q.translationUnits();
     s += ".\n";
     appendFrequencyAndDirections(s, model, model.control.frequencies[f]);
     for (const BodyPoint& bp : points) {
@@ -83,12 +83,12 @@ std::string pointResponseFile(const CaseModel& model, const RunResults& results,
 
 std::string pointTable(const CaseModel& model, const RunResults& results, const BodyPoint& bp, Quantity q) {
     const int p = model.control.writePrecision;
-    std::string s = "# oFreq " + quantityName(q) + " of point " + bp.name + " on body " + model.bodies[bp.body].name +
+    std::string s = "# oFreq " + q.name() + " of point " + bp.name + " on body " + model.bodies[bp.body].name +
                     ", per unit wave amplitude; time dependence exp(+i omega t)\n# " +
-                    quantityUnits(q).substr(0, quantityUnits(q).find(',')) +
+                    q.translationUnits() +
                     " along global x y z; phase in degrees\n# omega[rad/s] direction[deg] component amplitude[" +
-                    responseUnit(q, false) + "] phase[deg] real[" + responseUnit(q, false) + "] imag[" +
-                    responseUnit(q, false) + "]\n";
+                    q.translationUnit() + "] phase[deg] real[" + q.translationUnit() + "] imag[" +
+                    q.translationUnit() + "]\n";
     static const char* names[3] = {"x", "y", "z"};
     for (std::size_t f = 0; f < model.control.frequencies.size(); ++f) {
         const MatrixXc v = pointValues(model, results, bp, f, q);
@@ -234,7 +234,7 @@ std::vector<ResponseStatistics> bodyStatistics(const CaseModel& model, const Run
     const Eigen::Index o = results.bodyOffset[b];
     for (std::size_t i = 0; i < model.bodies[b].dofs.size(); ++i) {
         const auto s = spectrumOf(model, run, [&](std::size_t f) {
-            return VectorXc(responseFactor(q, model.control.frequencies[f]) *
+            return VectorXc(q.factor(model.control.frequencies[f]) *
                             results.motion[f].row(o + static_cast<Eigen::Index>(i)).transpose());
         });
         out.push_back(responseStatistics(spectralMoments(model.control.frequencies, s), run.state.duration));
@@ -293,9 +293,9 @@ void statisticsEntries(std::string& s, const std::vector<ResponseStatistics>& st
 }  // namespace
 
 std::string statisticsFile(const CaseModel& model, const RunResults& results, const SeaStateRun& run, Quantity q) {
-    std::string s = header("responseStatistics", "postProcessing/statistics/" + run.state.name, quantityName(q));
-    s += "// oFreq statistics of " + quantityName(q) + " (" + quantityMeaning(q) + ") in the sea state: rms and amplitudes in\n"
-         "// the response's own units (the RAO's " + quantityUnits(q) + ", times metres of wave), m_n in their squares\n"
+    std::string s = header("responseStatistics", "postProcessing/statistics/" + run.state.name, q.name());
+    s += "// oFreq statistics of " + q.name() + " (" + q.meaning() + ") in the sea state: rms and amplitudes in\n"
+         "// the response's own units (the RAO's " + q.units() + ", times metres of wave), m_n in their squares\n"
          "// times (rad/s)^n.\n";
     seaStateHeader(s, run);
     for (std::size_t b = 0; b < model.bodies.size(); ++b) {
@@ -310,7 +310,7 @@ std::string statisticsFile(const CaseModel& model, const RunResults& results, co
 std::string pointStatisticsFile(const CaseModel& model, const RunResults& results, const SeaStateRun& run,
                                 const std::vector<BodyPoint>& points, Quantity q) {
     std::string s = header("responseStatistics", "postProcessing/statistics/" + run.state.name, pointResponseFileName(q));
-    s += "// oFreq statistics of the points' " + quantityName(q) + " along global x y z\n";
+    s += "// oFreq statistics of the points' " + q.name() + " along global x y z\n";
     seaStateHeader(s, run);
     for (const BodyPoint& p : points) {
         s += "\n" + p.name + "\n{\n    body    " + model.bodies[p.body].name + ";\n    dofs    (x y z);\n";
@@ -331,7 +331,7 @@ std::string statisticsTable(const CaseModel& model, const RunResults& results, c
     for (Quantity q : model.control.outputs) {
         const auto st = bodyStatistics(model, results, run, b, q);
         for (std::size_t i = 0; i < st.size(); ++i) {
-            s += quantityName(q) + " " + std::string(dofName(model.bodies[b].dofs[i]));
+            s += q.name() + " " + std::string(dofName(model.bodies[b].dofs[i]));
             for (double v : {st[i].m.m0, st[i].m.m1, st[i].m.m2, st[i].m.m4, st[i].rms, st[i].significantAmplitude,
                              st[i].significantDoubleAmplitude, st[i].tz, st[i].mostProbableMaximum}) {
                 s += ' ';
@@ -524,13 +524,13 @@ void checkFiniteResults(const CaseModel& model, const RunResults& results, const
     static const char* axes[3] = {"x", "y", "z"};
     for (std::size_t f = 0; f < w.size(); ++f) {
         for (Quantity q : model.control.outputs) {
-            const MatrixXc v = responseFactor(q, w[f]) * results.motion[f];
+            const MatrixXc v = q.factor(w[f]) * results.motion[f];
             for (std::size_t b = 0; b < model.bodies.size(); ++b)
                 checkValues(v.middleRows(results.bodyOffset[b], static_cast<Eigen::Index>(model.bodies[b].dofs.size())),
-                            model, w[f], [&](Eigen::Index i) { return quantityName(q) + " of " + bodyDof(b, i); });
+                            model, w[f], [&](Eigen::Index i) { return q.name() + " of " + bodyDof(b, i); });
             for (const BodyPoint& p : points)
                 checkValues(pointValues(model, results, p, f, q), model, w[f], [&](Eigen::Index k) {
-                    return quantityName(q) + " of point " + p.name + " (body " + model.bodies[p.body].name +
+                    return q.name() + " of point " + p.name + " (body " + model.bodies[p.body].name +
                            "), component " + axes[k];
                 });
         }
@@ -556,10 +556,10 @@ void checkFiniteResults(const CaseModel& model, const RunResults& results, const
     for (const SeaStateRun& run : seaStates) {
         for (Quantity q : model.control.outputs) {
             for (std::size_t b = 0; b < model.bodies.size(); ++b)
-                checkStatistics(bodyStatistics(model, results, run, b, q), quantityName(q), run,
+                checkStatistics(bodyStatistics(model, results, run, b, q), q.name(), run,
                                 [&](std::size_t i) { return bodyDof(b, static_cast<Eigen::Index>(i)); });
             for (const BodyPoint& p : points)
-                checkStatistics(pointStatistics(model, results, run, p, q), quantityName(q), run,
+                checkStatistics(pointStatistics(model, results, run, p, q), q.name(), run,
                                 [&](std::size_t k) { return "point " + p.name + ", component " + axes[k]; });
         }
         for (std::size_t f = 0; f < w.size(); ++f)

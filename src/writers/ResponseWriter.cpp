@@ -6,34 +6,6 @@
 
 namespace ofreq {
 
-Complex responseFactor(Quantity q, double omega) {
-    Complex f(1.0, 0.0);
-    for (int k = 0; k < derivativeOrder(q); ++k) f *= Complex(0.0, omega);
-    return f;
-}
-
-std::string responseUnit(Quantity q, bool rotation) {
-    const std::string u = rotation ? "rad" : "m";
-    switch (q.order) {
-        case 0: return u + "/m";
-        case 1: return "(" + u + "/s)/m";
-        default: return "(" + u + "/s^" + std::to_string(q.order) + ")/m";
-    }
-}
-
-std::string quantityUnits(Quantity q) {
-    return "translations in " + responseUnit(q, false) + ", rotations in " + responseUnit(q, true);
-}
-
-std::string quantityMeaning(Quantity q) {
-    switch (q.order) {
-        case 0: return "X";
-        case 1: return "i omega X";
-        case 2: return "-omega^2 X";
-        default: return "(i omega)^" + std::to_string(q.order) + " X";
-    }
-}
-
 namespace {
 
 void appendComplex(std::string& s, Complex z, int p) {
@@ -50,7 +22,7 @@ std::string responseFile(const CaseModel& model, const RunResults& results, std:
                          const std::string& timeName) {
     const int p = model.control.writePrecision;
     const double omega = model.control.frequencies[frequency];
-    const Complex factor = responseFactor(q, omega);
+    const Complex factor = q.factor(omega);
     const MatrixXc& x = results.motion[frequency];
     std::string s;
     s.reserve(512 + static_cast<std::size_t>(x.size()) * (2 * p + 12));
@@ -58,14 +30,14 @@ std::string responseFile(const CaseModel& model, const RunResults& results, std:
          "    location    \"";
     s += timeName;
     s += "\";\n    object      ";
-    s += quantityName(q);
+    s += q.name();
     s += ";\n}\n// oFreq ";
-    s += quantityName(q);
+    s += q.name();
     s += " = ";
-    s += quantityMeaning(q);
+    s += q.meaning();
     s += ": complex amplitudes per unit wave amplitude, time dependence exp(+i omega t):\n"
          "// x(t) = Re{X exp(i omega t)}; ";
-    s += quantityUnits(q);
+    s += q.units();
     s += ".\n// value: one row per direction (degrees, wave travel direction from +x towards +y), one (re im) "
          "per DOF.\n";
     appendFrequencyAndDirections(s, model, omega);
@@ -141,18 +113,18 @@ std::string responseTable(const CaseModel& model, const RunResults& results, std
     const Eigen::Index o = results.bodyOffset[b];
     std::string s;
     s += "# oFreq ";
-    s += quantityName(q);
+    s += q.name();
     s += " of body " + body.name + " = ";
-    s += quantityMeaning(q);
+    s += q.meaning();
     s += ", per unit wave amplitude; time dependence exp(+i omega t): x(t) = Re{X exp(i omega t)}\n# ";
-    s += quantityUnits(q);
+    s += q.units();
     s += "; phase in degrees, arg(X); direction: wave travel direction from +x towards +y\n";
     // Column units without spaces, so that the names stay whitespace-separated words: [translations|rotations].
-    const std::string u = "[" + responseUnit(q, false) + "|" + responseUnit(q, true) + "]";
+    const std::string u = "[" + q.translationUnit() + "|" + q.rotationUnit() + "]";
     s += "# omega[rad/s] direction[deg] dof amplitude" + u + " phase[deg] real" + u + " imag" + u + "\n";
     for (std::size_t f = 0; f < model.control.frequencies.size(); ++f) {
         const double omega = model.control.frequencies[f];
-        const Complex factor = responseFactor(q, omega);
+        const Complex factor = q.factor(omega);
         for (std::size_t j = 0; j < model.control.directions.size(); ++j) {
             for (std::size_t i = 0; i < body.dofs.size(); ++i) {
                 const Complex z = factor * results.motion[f](o + static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));

@@ -16,15 +16,6 @@ struct RunResults {
     std::vector<Eigen::Index> bodyOffset;   // first global row of each body
 };
 
-// (i omega)^n X for quantity q (motion n = 0, velocity 1, acceleration 2).
-Complex responseFactor(Quantity q, double omega);
-
-// "X", "i omega X", ... and the units of quantity q, for file headers.
-std::string quantityMeaning(Quantity q);
-std::string quantityUnits(Quantity q);
-// The unit of quantity q per unit wave amplitude, of a translation ("(m/s)/m") or a rotation ("(rad/s)/m").
-std::string responseUnit(Quantity q, bool rotation);
-
 // `\nfrequency ...;\ndirections (...);\n` of every per-frequency output file, at 17 digits.
 void appendFrequencyAndDirections(std::string& s, const CaseModel& model, double omega);
 

@@ -8,6 +8,7 @@
 #include "assembly/MomentumMatrix.hpp"
 #include "hydro/Symmetry.hpp"
 #include "model/CaseModel.hpp"
+#include "model/Quantity.hpp"
 
 using namespace ofreq;
 using testsupport::TempDir;
@@ -227,6 +228,67 @@ TEST(ModelControl, OtherControlErrors) {
         EXPECT_EQ(e.where().file, "system/controlDict") << b.text;
         EXPECT_EQ(e.where().firstLine, 3) << b.text;
         EXPECT_CONTAINS(e.what(), b.message);
+    }
+}
+
+// ------------------------------------------------------------------------------------------------ Quantity
+
+// docs/output.md: a response quantity is the v-th time derivative of the motion, (i omega)^v X; motion v = 0,
+// velocity 1, acceleration 2, derivative<N> v = N for N = 3 to 99.
+TEST(ModelQuantity, ParseNamesEveryOrderAndRoundTrips) {
+    EXPECT_EQ(Quantity::parse("motion"), Quantity::motion);
+    EXPECT_EQ(Quantity::parse("velocity"), Quantity::velocity);
+    EXPECT_EQ(Quantity::parse("acceleration"), Quantity::acceleration);
+    EXPECT_EQ(Quantity::motion.order(), 0);
+    EXPECT_EQ(Quantity::velocity.order(), 1);
+    EXPECT_EQ(Quantity::acceleration.order(), 2);
+    for (int n = 3; n <= 99; ++n) {
+        const std::string w = "derivative" + std::to_string(n);
+        const std::optional<Quantity> q = Quantity::parse(w);
+        ASSERT_TRUE(q) << w;
+        EXPECT_EQ(q->order(), n);
+        EXPECT_EQ(q->name(), w);
+    }
+    for (Quantity q : {Quantity::motion, Quantity::velocity, Quantity::acceleration})
+        EXPECT_EQ(Quantity::parse(q.name()), q);
+}
+
+TEST(ModelQuantity, ParseRefusesWhatIsNotAResponseQuantity) {
+    for (const char* w : {"derivative", "derivative0", "derivative1", "derivative2", "derivative03", "derivative100",
+                          "derivative3x", "derivativex3", "Derivative3", "points", "forces", "Motion", "motions", ""})
+        EXPECT_FALSE(Quantity::parse(w)) << w;
+}
+
+TEST(ModelQuantity, MeaningAndUnitsAreTheDerivativeOfTheMotion) {
+    EXPECT_EQ(Quantity::motion.meaning(), "X");
+    EXPECT_EQ(Quantity::velocity.meaning(), "i omega X");
+    EXPECT_EQ(Quantity::acceleration.meaning(), "-omega^2 X");
+    EXPECT_EQ(Quantity::parse("derivative4")->meaning(), "(i omega)^4 X");
+    // Per unit wave amplitude (m): m/m, (m/s)/m, (m/s^2)/m, ... and the same with rad for rotations.
+    EXPECT_EQ(Quantity::motion.translationUnit(), "m/m");
+    EXPECT_EQ(Quantity::motion.rotationUnit(), "rad/m");
+    EXPECT_EQ(Quantity::velocity.translationUnit(), "(m/s)/m");
+    EXPECT_EQ(Quantity::velocity.rotationUnit(), "(rad/s)/m");
+    EXPECT_EQ(Quantity::acceleration.translationUnit(), "(m/s^2)/m");
+    EXPECT_EQ(Quantity::parse("derivative12")->rotationUnit(), "(rad/s^12)/m");
+    EXPECT_EQ(Quantity::velocity.translationUnits(), "translations in (m/s)/m");
+    EXPECT_EQ(Quantity::acceleration.units(), "translations in (m/s^2)/m, rotations in (rad/s^2)/m");
+}
+
+TEST(ModelQuantity, FactorIsIOmegaToTheOrder) {
+    // (i omega)^v at omega = 2: 1, 2i, -4, -8i, 16, ... (exact in binary).
+    const double omega = 2;
+    EXPECT_EQ(Quantity::motion.factor(omega), Complex(1, 0));
+    EXPECT_EQ(Quantity::velocity.factor(omega), Complex(0, 2));
+    EXPECT_EQ(Quantity::acceleration.factor(omega), Complex(-4, 0));
+    EXPECT_EQ(Quantity::parse("derivative3")->factor(omega), Complex(0, -8));
+    EXPECT_EQ(Quantity::parse("derivative4")->factor(omega), Complex(16, 0));
+    EXPECT_EQ(Quantity::parse("derivative7")->factor(omega), Complex(0, -128));
+    EXPECT_EQ(derivativeFactor(5, 0.5), Complex(0, 1.0 / 32));
+    // At a general frequency, against std::pow: agreement to round-off of v multiplications.
+    for (int v = 0; v <= 20; ++v) {
+        const Complex expected = std::pow(Complex(0, 1.3), v);
+        EXPECT_LE(std::abs(derivativeFactor(v, 1.3) - expected), 1e-14 * std::abs(expected)) << v;
     }
 }
 

@@ -218,9 +218,9 @@ TEST(WritersResponseFile, VelocityAndAccelerationAreDerivativesOfTheMotion) {
             expectClose(fv[j][i], Complex(0, 2) * x, "velocity");
             expectClose(fa[j][i], -4.0 * x, "acceleration");
         }
-    EXPECT_EQ(responseFactor(Quantity::motion, 3), Complex(1, 0));
-    EXPECT_EQ(responseFactor(Quantity::velocity, 3), Complex(0, 3));
-    EXPECT_EQ(responseFactor(Quantity::acceleration, 3), Complex(-9, 0));
+    EXPECT_EQ(Quantity::motion.factor(3), Complex(1, 0));
+    EXPECT_EQ(Quantity::velocity.factor(3), Complex(0, 3));
+    EXPECT_EQ(Quantity::acceleration.factor(3), Complex(-9, 0));
 }
 
 TEST(WritersResponseFile, WritePrecisionAndNoNegativeZeros) {

@@ -149,7 +149,7 @@ int run(const std::string& caseDir, unsigned threads) {
     std::vector<OutputTarget> targets = responseTargets(model, results, names);
     if (!points.empty()) {
         for (Quantity q : model.control.outputs) {
-            OutputTarget table{"postProcessing/points/" + quantityName(q), {}};
+            OutputTarget table{"postProcessing/points/" + q.name(), {}};
             for (std::size_t f = 0; f < names.size(); ++f)
                 targets[f].files.push_back({pointResponseFileName(q), [&, f, q] {
                                                 return pointResponseFile(model, results, points, f, q, names[f]);
@@ -179,7 +179,7 @@ int run(const std::string& caseDir, unsigned threads) {
         OutputTarget stats{"postProcessing/statistics/" + run.state.name, {}};
         OutputTarget spectra{"postProcessing/spectra/" + run.state.name, {}};
         for (Quantity q : model.control.outputs) {
-            stats.files.push_back({quantityName(q), [&, q] { return statisticsFile(model, results, run, q); }});
+            stats.files.push_back({q.name(), [&, q] { return statisticsFile(model, results, run, q); }});
             if (!points.empty())
                 stats.files.push_back({pointResponseFileName(q), [&, q] {
                                            return pointStatisticsFile(model, results, run, points, q);
