@@ -51,7 +51,9 @@ add_library(ofreqModel STATIC
   src/model/CaseModel.cpp src/hydro/HydroDatabase.cpp src/hydro/Interpolation.cpp src/hydro/Symmetry.cpp)
 target_link_libraries(ofreqModel PUBLIC ofreqDictionary)
 
-add_library(ofreqWaves STATIC src/waves/Spectrum.cpp src/waves/SeaState.cpp)
+add_library(ofreqWaves STATIC src/waves/Spectrum.cpp src/waves/SeaState.cpp src/waves/SpectrumReader.cpp
+  src/waves/spectra/Jonswap.cpp src/waves/spectra/PiersonMoskowitz.cpp src/waves/spectra/PmFamily.cpp
+  src/waves/spectra/Custom.cpp)
 target_link_libraries(ofreqWaves PUBLIC ofreqDictionary)
 
 add_library(ofreqAssembly STATIC

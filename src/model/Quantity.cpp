@@ -21,28 +21,39 @@ std::optional<Quantity> Quantity::parse(std::string_view w) {
 
 std::string Quantity::name() const {
     switch (order_) {
-        case 0: return "motion";
-        case 1: return "velocity";
-        case 2: return "acceleration";
-        default: return "derivative" + std::to_string(order_);
+        case 0:
+            return "motion";
+        case 1:
+            return "velocity";
+        case 2:
+            return "acceleration";
+        default:
+            return "derivative" + std::to_string(order_);
     }
 }
 
 std::string Quantity::meaning() const {
     switch (order_) {
-        case 0: return "X";
-        case 1: return "i omega X";
-        case 2: return "-omega^2 X";
-        default: return "(i omega)^" + std::to_string(order_) + " X";
+        case 0:
+            return "X";
+        case 1:
+            return "i omega X";
+        case 2:
+            return "-omega^2 X";
+        default:
+            return "(i omega)^" + std::to_string(order_) + " X";
     }
 }
 
 std::string Quantity::unit(const char* base) const {
     const std::string u = base;
     switch (order_) {
-        case 0: return u + "/m";
-        case 1: return "(" + u + "/s)/m";
-        default: return "(" + u + "/s^" + std::to_string(order_) + ")/m";
+        case 0:
+            return u + "/m";
+        case 1:
+            return "(" + u + "/s)/m";
+        default:
+            return "(" + u + "/s^" + std::to_string(order_) + ")/m";
     }
 }
 

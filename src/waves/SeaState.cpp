@@ -8,229 +8,52 @@
 
 #include "core/Names.hpp"
 #include "dictionary/ValueReader.hpp"
+#include "waves/SpectrumReader.hpp"
+#include "waves/spectra/Custom.hpp"
+#include "waves/spectra/Jonswap.hpp"
+#include "waves/spectra/PiersonMoskowitz.hpp"
+#include "waves/spectra/PmFamily.hpp"
 
 namespace ofreq::waves {
 
 namespace {
 
 constexpr double pi = 3.14159265358979323846;
-constexpr const char* spectrumTypes = "JONSWAP, PiersonMoskowitz, Bretschneider, ITTC, custom";
+using reading::num;
 
-std::string num(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.10g", v);
-    return buf;
-}
+// The spectrum types: the `spectrum` keyword, the keywords its sea state may have besides spectrum, heading,
+// spreading and duration, and its reader (waves/spectra/). A new spectrum is one file there and one line here.
+struct SpectrumType {
+    const char* name;
+    std::vector<std::string> keywords;
+    SpectrumReader read;
+};
+const SpectrumType spectrumTypes[] = {
+    {"JONSWAP", {"Hs", "Tp", "gamma", "sigmaA", "sigmaB"}, readJonswap},
+    {"PiersonMoskowitz", {"Hs", "Tp", "windSpeed", "g"}, readPiersonMoskowitz},
+    {"Bretschneider", {"Hs", "Tp", "Tz", "T1"}, readBretschneider},
+    {"ITTC", {"Hs", "Tp", "Tz", "T1"}, readIttc},
+    {"custom", {"table"}, readCustom},
+};
 
-// The keywords of every sea state, then those of its spectrum type.
-std::vector<std::string> allowedKeywords(Spectrum::Type type) {
-    std::vector<std::string> k = {"spectrum", "heading", "spreading", "duration"};
-    switch (type) {
-        case Spectrum::Type::JONSWAP:
-            k.insert(k.end(), {"Hs", "Tp", "gamma", "sigmaA", "sigmaB"});
-            break;
-        case Spectrum::Type::PiersonMoskowitz:
-            k.insert(k.end(), {"Hs", "Tp", "windSpeed", "g"});
-            break;
-        case Spectrum::Type::Bretschneider:
-        case Spectrum::Type::ITTC:
-            k.insert(k.end(), {"Hs", "Tp", "Tz", "T1"});
-            break;
-        case Spectrum::Type::custom:
-            k.push_back("table");
-            break;
-    }
-    return k;
-}
-
-Spectrum::Type readType(const dict::Entry& e) {
+const SpectrumType& readType(const dict::Entry& e) {
     const std::string w = dict::readWord(e);
-    for (Spectrum::Type t : {Spectrum::Type::JONSWAP, Spectrum::Type::PiersonMoskowitz, Spectrum::Type::Bretschneider,
-                             Spectrum::Type::ITTC, Spectrum::Type::custom})
-        if (w == typeName(t)) return t;
-    throw InputError(e.location(), "found the unknown spectrum type '" + w + "', expected one of: " + spectrumTypes);
-}
-
-// A keyword that the sea state must have, with a hint about its spectrum type.
-const dict::Entry& required(const dict::Dictionary& d, const char* keyword, const std::string& hint) {
-    if (const dict::Entry* e = d.find(keyword)) return *e;
-    SourceLocation where = d.location();
-    where.path.clear();
-    throw InputError(where,
-                     "keyword " + std::string(keyword) + " is undefined in dictionary " + d.path() + " (" + hint + ")");
-}
-
-// m0 = Hs^2/16 (m^2) must be a positive normal number: an Hs below ~1e-154 m underflows it to 0 (every statistic
-// would be 0/0), one above ~1e154 m overflows it. `found` says what was given, `derived` how it gave this Hs.
-void requireFiniteM0(double hs, const dict::Entry& e, const std::string& found, const std::string& derived,
-                     const char* expected) {
-    const double m0 = hs * hs / 16;
-    if (!(m0 >= DBL_MIN) || !std::isfinite(m0))
-        throw InputError(e.location(), "found " + found + ", " + derived + "m0 = Hs^2/16 = " + num(m0) +
-                                           " m^2, expected " + expected + " whose m0 is a positive finite number");
-}
-
-double readHs(const dict::Dictionary& d, const std::string& hint) {
-    const dict::Entry& e = required(d, "Hs", hint);
-    const double hs = dict::readPositive(e, "significant wave height Hs (m)");
-    requireFiniteM0(hs, e, "Hs " + std::string(e.tokens()[0].text), "whose ", "an Hs (about 1e-150 < Hs < 1e150 m)");
-    return hs;
-}
-
-// A sigma of the JONSWAP peak width, in (0, 1].
-double readSigma(const dict::Dictionary& d, const char* keyword, double fallback, std::vector<std::string>& notes) {
-    const dict::Entry* e = d.find(keyword);
-    if (!e) {
-        notes.push_back(d.path() + ": " + keyword + " not given, using the default " + num(fallback));
-        return fallback;
+    std::string names;
+    for (const SpectrumType& t : spectrumTypes) {
+        if (w == t.name) return t;
+        names += (names.empty() ? "" : ", ") + std::string(t.name);
     }
-    const double s = dict::readPositive(*e, "peak width (0 < sigma <= 1)");
-    if (s > 1)
-        throw InputError(e->location(), "found " + std::string(keyword) + " " + std::string(e->tokens()[0].text) +
-                                            ", expected a peak width 0 < sigma <= 1 (DNV: sigmaA 0.07, sigmaB 0.09)");
-    return s;
-}
-
-Spectrum readJonswap(const dict::Dictionary& d, std::vector<std::string>& notes) {
-    const std::string hint = "a JONSWAP sea state needs Hs and Tp";
-    const double hs = readHs(d, hint);
-    const double tp = dict::readPositive(required(d, "Tp", hint), "peak period Tp (s)");
-    double gamma = 3.3;
-    if (const dict::Entry* e = d.find("gamma")) {
-        gamma = dict::readNumber(*e);
-        if (!(gamma >= 1 && gamma <= 100))
-            throw InputError(e->location(), "found gamma " + std::string(e->tokens()[0].text) +
-                                                ", expected a peak enhancement factor 1 <= gamma <= 100 (1 is "
-                                                "Pierson-Moskowitz; DNV-RP-C205 gives 1 to 7, mean 3.3)");
-    } else {
-        notes.push_back(d.path() + ": gamma not given, using the default 3.3");
-    }
-    const double sigmaA = readSigma(d, "sigmaA", 0.07, notes);
-    const double sigmaB = readSigma(d, "sigmaB", 0.09, notes);
-    return Spectrum::jonswap(hs, tp, gamma, sigmaA, sigmaB);
-}
-
-Spectrum readPiersonMoskowitz(const dict::Dictionary& d, std::vector<std::string>& notes) {
-    const dict::Entry* wind = d.find("windSpeed");
-    if (!wind) {
-        if (const dict::Entry* g = d.find("g"))
-            throw InputError(g->location(),
-                             "found g without windSpeed, expected g only with windSpeed (Hs and Tp "
-                             "do not use it)");
-        const std::string hint = "a PiersonMoskowitz sea state needs Hs and Tp, or windSpeed";
-        const double hs = readHs(d, hint);
-        return Spectrum::piersonMoskowitz(hs, dict::readPositive(required(d, "Tp", hint), "peak period Tp (s)"));
-    }
-    for (const char* k : {"Hs", "Tp"})
-        if (const dict::Entry* e = d.find(k))
-            throw InputError(e->location(), "found " + std::string(k) +
-                                                " together with windSpeed, expected either Hs and Tp or windSpeed");
-    const double u = dict::readPositive(*wind, "wind speed at 19.5 m (m/s)");
-    double g = 9.81;
-    if (const dict::Entry* e = d.find("g"))
-        g = dict::readPositive(*e, "gravitational acceleration g (m/s^2)");
-    else
-        notes.push_back(d.path() + ": g not given, using the default 9.81");
-    // The derived Hs = 0.21 U^2/g and omega_p = 0.877 g/U (Spectrum.hpp) must be finite and positive: the error
-    // is at windSpeed, the keyword that gave them.
-    const std::string found = "windSpeed " + std::string(wind->tokens()[0].text) + " m/s with g " + num(g) + " m/s^2";
-    const double hs = 0.21 * u * u / g;
-    requireFiniteM0(hs, *wind, found, "which gives Hs = 0.21 U^2/g = " + num(hs) + " m and ",
-                    "a wind speed giving a finite Hs");
-    const double omegaP = 0.877 * g / u;
-    if (!(omegaP >= DBL_MIN) || !std::isfinite(omegaP) || !std::isfinite(2 * pi / omegaP))
-        throw InputError(wind->location(), "found " + found + ", which gives omega_p = 0.877 g/U = " + num(omegaP) +
-                                               " rad/s, expected a wind speed giving a finite peak period Tp");
-    return Spectrum::piersonMoskowitzFromWind(u, g);
-}
-
-Spectrum readPmFamily(const dict::Dictionary& d, Spectrum::Type type) {
-    const std::string name = typeName(type);
-    const double hs = readHs(d, "a " + name + " sea state needs Hs and one of Tp, Tz, T1");
-    const dict::Entry* given = nullptr;
-    Spectrum::Period kind = Spectrum::Period::Tp;
-    const std::pair<const char*, Spectrum::Period> periods[] = {
-        {"Tp", Spectrum::Period::Tp}, {"Tz", Spectrum::Period::Tz}, {"T1", Spectrum::Period::T1}};
-    for (const auto& [keyword, k] : periods) {
-        const dict::Entry* e = d.find(keyword);
-        if (!e) continue;
-        if (given)
-            throw InputError(e->location(), "found " + std::string(keyword) + " together with " + given->keyword() +
-                                                ", expected exactly one of Tp, Tz or T1");
-        given = e;
-        kind = k;
-    }
-    if (!given) {
-        SourceLocation where = d.location();
-        where.path.clear();
-        throw InputError(where, "keyword Tp is undefined in dictionary " + d.path() + " (a " + name +
-                                    " sea state needs Hs and exactly one of Tp, Tz, T1)");
-    }
-    const char* what = kind == Spectrum::Period::Tp   ? "peak period Tp (s)"
-                       : kind == Spectrum::Period::Tz ? "mean zero-upcrossing period Tz (s)"
-                                                      : "mean period T1 (s)";
-    const double period = dict::readPositive(*given, what);
-    return type == Spectrum::Type::ITTC ? Spectrum::ittc(hs, kind, period) : Spectrum::bretschneider(hs, kind, period);
-}
-
-// table ((omega S) ...): omega in rad/s, >= 0, strictly increasing; S in m^2 s/rad, >= 0.
-Spectrum readCustom(const dict::Dictionary& d) {
-    const dict::Entry& e = required(d, "table", "a custom sea state needs table ((omega S) ...)");
-    dict::ValueReader r(e);
-    r.open("the table ((omega S) ...)");
-    std::vector<double> omega, density;
-    while (!r.closeIfNext()) {
-        r.open("a table row (omega S), omega in rad/s and S in m^2 s/rad");
-        const dict::Token& tw = r.peek();
-        const double w = r.number("a frequency omega in rad/s");
-        if (w < 0) r.fail(tw, "found " + std::string(tw.text) + ", expected a frequency omega >= 0 rad/s");
-        if (!omega.empty() && !(w > omega.back()))
-            r.fail(tw, "found omega " + std::string(tw.text) + " after " + num(omega.back()) +
-                           ", expected strictly increasing frequencies");
-        const dict::Token& ts = r.peek();
-        const double s = r.number("a spectral density S in m^2 s/rad");
-        if (s < 0) r.fail(ts, "found " + std::string(ts.text) + ", expected a spectral density S >= 0 m^2 s/rad");
-        if (!r.closeIfNext()) r.failFound(r.peek(), "')' to close the table row (omega S)");
-        omega.push_back(w);
-        density.push_back(s);
-    }
-    r.finish();
-    if (omega.size() < 2)
-        throw InputError(e.location(), "found a table of " + std::to_string(omega.size()) +
-                                           " rows, expected at least two rows (omega S)");
-    if (std::all_of(density.begin(), density.end(), [](double s) { return s == 0; }))
-        throw InputError(e.location(), "found a table with S = 0 everywhere, expected some wave energy (m0 > 0)");
-    // m0 of the piecewise-linear table (Spectrum::custom's): it and Hs = 4 sqrt(m0) must be finite, m0 normal.
-    double m0 = 0;
-    for (std::size_t i = 1; i < omega.size(); ++i)
-        m0 += 0.5 * (omega[i] - omega[i - 1]) * (density[i] + density[i - 1]);
-    if (!(m0 >= DBL_MIN) || !std::isfinite(m0))
-        throw InputError(e.location(), "found a table whose m0 (the area under S) is " + num(m0) +
-                                           " m^2, which gives Hs " + num(4 * std::sqrt(m0)) +
-                                           " m, expected a finite, positive m0 and Hs");
-    return Spectrum::custom(std::move(omega), std::move(density));
+    throw InputError(e.location(), "found the unknown spectrum type '" + w + "', expected one of: " + names);
 }
 
 SeaState readSeaState(const dict::Entry& entry, std::vector<std::string>& notes) {
     checkPathName(entry.keyword(), entry.location(), "sea state");
     const dict::Dictionary& d = entry.dict();
-    const Spectrum::Type type = readType(d.lookup("spectrum"));
-    d.allowOnly(allowedKeywords(type));
-
-    Spectrum spectrum = [&] {
-        switch (type) {
-            case Spectrum::Type::JONSWAP:
-                return readJonswap(d, notes);
-            case Spectrum::Type::PiersonMoskowitz:
-                return readPiersonMoskowitz(d, notes);
-            case Spectrum::Type::Bretschneider:
-            case Spectrum::Type::ITTC:
-                return readPmFamily(d, type);
-            case Spectrum::Type::custom:
-                break;
-        }
-        return readCustom(d);
-    }();
+    const SpectrumType& type = readType(d.lookup("spectrum"));
+    std::vector<std::string> allowed = {"spectrum", "heading", "spreading", "duration"};
+    allowed.insert(allowed.end(), type.keywords.begin(), type.keywords.end());
+    d.allowOnly(allowed);
+    Spectrum spectrum = type.read(d, notes);
     // The largest density, at the peak omega_p: finite, else every response spectrum would be inf or nan (a tiny
     // Tp with a large Hs: S(omega_p) = 5/16 Hs^2 / omega_p e^-1.25 for the Pierson-Moskowitz shape).
     if (const double peak = spectrum(spectrum.peakFrequency()); !std::isfinite(peak)) {

@@ -11,6 +11,10 @@
 #include "dictionary/Parser.hpp"
 #include "waves/SeaState.hpp"
 #include "waves/Spectrum.hpp"
+#include "waves/spectra/Custom.hpp"
+#include "waves/spectra/Jonswap.hpp"
+#include "waves/spectra/PiersonMoskowitz.hpp"
+#include "waves/spectra/PmFamily.hpp"
 
 using namespace ofreq;
 using ofreq::waves::SeaState;
@@ -92,13 +96,13 @@ std::vector<Spectrum> analyticSpectra() {
     std::vector<Spectrum> v;
     for (double hs : {0.5, 4.0, 14.0})
         for (double tp : {3.0, 10.0, 20.0}) {
-            v.push_back(Spectrum::piersonMoskowitz(hs, tp));
-            v.push_back(Spectrum::bretschneider(hs, Spectrum::Period::Tz, 0.7 * tp));
-            v.push_back(Spectrum::ittc(hs, Spectrum::Period::T1, 0.8 * tp));
-            for (double gamma : {1.0, 2.0, 3.3, 7.0, 20.0, 100.0}) v.push_back(Spectrum::jonswap(hs, tp, gamma));
+            v.push_back(waves::piersonMoskowitz(hs, tp));
+            v.push_back(waves::bretschneider(hs, waves::Period::Tz, 0.7 * tp));
+            v.push_back(waves::ittc(hs, waves::Period::T1, 0.8 * tp));
+            for (double gamma : {1.0, 2.0, 3.3, 7.0, 20.0, 100.0}) v.push_back(waves::jonswap(hs, tp, gamma));
         }
-    v.push_back(Spectrum::jonswap(4, 10, 3.3, 0.2, 0.3));
-    v.push_back(Spectrum::piersonMoskowitzFromWind(25));
+    v.push_back(waves::jonswap(4, 10, 3.3, 0.2, 0.3));
+    v.push_back(waves::piersonMoskowitzFromWind(25));
     return v;
 }
 
@@ -121,13 +125,13 @@ TEST(Spectrum, EverySpectrumPeaksAt2PiOverTp) {
         EXPECT_TRUE(relNear(2 * pi / s.peakPeriod(), found, 1e-6));
         EXPECT_TRUE(relNear(s.peakFrequency(), found, 1e-6));
     }
-    EXPECT_TRUE(relNear(2 * pi / 10, argMax(Spectrum::jonswap(4, 10)), 1e-6));
-    EXPECT_TRUE(relNear(2 * pi / 7, argMax(Spectrum::piersonMoskowitz(2, 7)), 1e-6));
+    EXPECT_TRUE(relNear(2 * pi / 10, argMax(waves::jonswap(4, 10)), 1e-6));
+    EXPECT_TRUE(relNear(2 * pi / 7, argMax(waves::piersonMoskowitz(2, 7)), 1e-6));
 }
 
 TEST(Spectrum, PiersonMoskowitzMatchesTheFormulaWrittenOut) {
-    const Spectrum s = Spectrum::piersonMoskowitz(4, 10);
-    EXPECT_EQ(s.type(), Spectrum::Type::PiersonMoskowitz);
+    const Spectrum s = waves::piersonMoskowitz(4, 10);
+    EXPECT_EQ(s.type(), "PiersonMoskowitz");
     EXPECT_DOUBLE_EQ(s.significantWaveHeight(), 4);
     for (double w : {0.2, 0.4, 0.5, 2 * pi / 10, 0.8, 1.3, 3.0})
         EXPECT_TRUE(relNear(pmFormula(4, 10, w), s(w), 1e-13)) << "omega " << w;
@@ -142,9 +146,9 @@ TEST(Spectrum, JonswapMatchesTheFormulaWrittenOutWithExactNormalisation) {
         const double hs = 3, tp = 8;
         // This file's normalisation: the integral of the unnormalised formula, by Simpson.
         const double unnormalised =
-            moment(Spectrum::jonswap(hs, tp, gamma), 0, 2 * pi / tp) / Spectrum::jonswap(hs, tp, gamma).normalisation();
+            moment(waves::jonswap(hs, tp, gamma), 0, 2 * pi / tp) / waves::jonswap(hs, tp, gamma).normalisation();
         const double c = hs * hs / 16 / unnormalised;
-        const Spectrum s = Spectrum::jonswap(hs, tp, gamma);
+        const Spectrum s = waves::jonswap(hs, tp, gamma);
         EXPECT_TRUE(relNear(c, s.normalisation(), 1e-9));
         for (double w : {0.4, 0.7, 0.75, 2 * pi / tp, 0.8, 0.85, 1.0, 2.5})
             EXPECT_TRUE(relNear(jonswapFormula(hs, tp, gamma, c, w), s(w), 1e-9)) << "omega " << w;
@@ -161,7 +165,7 @@ TEST(Spectrum, JonswapMatchesTheFormulaWrittenOutWithExactNormalisation) {
 }
 
 TEST(Spectrum, JonswapGammaOneIsPiersonMoskowitz) {
-    const Spectrum j = Spectrum::jonswap(2.5, 9, 1.0), pm = Spectrum::piersonMoskowitz(2.5, 9);
+    const Spectrum j = waves::jonswap(2.5, 9, 1.0), pm = waves::piersonMoskowitz(2.5, 9);
     for (double w : {0.3, 0.6, 0.7, 1.1, 2.0}) EXPECT_TRUE(relNear(pm(w), j(w), 1e-14));
 }
 
@@ -171,7 +175,7 @@ TEST(Spectrum, JonswapPeriodsAgreeWithTheDnvFits) {
     for (double g : {1.0, 2.0, 3.3, 5.0}) {
         SCOPED_TRACE(g);
         const double tp = 11;
-        const Spectrum s = Spectrum::jonswap(2, tp, g);
+        const Spectrum s = waves::jonswap(2, tp, g);
         const double m0 = moment(s, 0, s.peakFrequency()), m1 = moment(s, 1, s.peakFrequency()),
                      m2 = moment(s, 2, s.peakFrequency());
         EXPECT_TRUE(relNear(0.6673 + 0.05037 * g - 0.006230 * g * g + 0.0003341 * g * g * g,
@@ -185,7 +189,7 @@ TEST(Spectrum, PiersonMoskowitzPeriodRelations) {
     // The exact PM relations Tz = 0.710371 Tp and T1 = 0.771771 Tp (commonly rounded to Tp = 1.408 Tz,
     // T1 = 1.086 Tz), found here from this file's moments.
     const double tp = 12;
-    const Spectrum s = Spectrum::piersonMoskowitz(3, tp);
+    const Spectrum s = waves::piersonMoskowitz(3, tp);
     const double m0 = moment(s, 0, s.peakFrequency()), m1 = moment(s, 1, s.peakFrequency()),
                  m2 = moment(s, 2, s.peakFrequency());
     const double tz = 2 * pi * std::sqrt(m0 / m2), t1 = 2 * pi * m0 / m1;
@@ -199,27 +203,27 @@ TEST(Spectrum, PiersonMoskowitzPeriodRelations) {
 
 TEST(Spectrum, BretschneiderAndIttcWithTzOrT1AreTheSpectrumOfTheEquivalentTp) {
     const double hs = 5, tp = 9;
-    const Spectrum ref = Spectrum::piersonMoskowitz(hs, tp);
+    const Spectrum ref = waves::piersonMoskowitz(hs, tp);
     const double m0 = moment(ref, 0, ref.peakFrequency()), m1 = moment(ref, 1, ref.peakFrequency()),
                  m2 = moment(ref, 2, ref.peakFrequency());
     const double tz = 2 * pi * std::sqrt(m0 / m2), t1 = 2 * pi * m0 / m1;  // this file's, from the moments
-    using P = Spectrum::Period;
-    for (const Spectrum& s : {Spectrum::bretschneider(hs, P::Tp, tp), Spectrum::bretschneider(hs, P::Tz, tz),
-                              Spectrum::bretschneider(hs, P::T1, t1), Spectrum::ittc(hs, P::Tp, tp),
-                              Spectrum::ittc(hs, P::Tz, tz), Spectrum::ittc(hs, P::T1, t1)}) {
+    using P = waves::Period;
+    for (const Spectrum& s :
+         {waves::bretschneider(hs, P::Tp, tp), waves::bretschneider(hs, P::Tz, tz), waves::bretschneider(hs, P::T1, t1),
+          waves::ittc(hs, P::Tp, tp), waves::ittc(hs, P::Tz, tz), waves::ittc(hs, P::T1, t1)}) {
         SCOPED_TRACE(s.describe());
         EXPECT_TRUE(relNear(tp, s.peakPeriod(), 1e-7));
         for (double w : {0.4, 0.6, 0.7, 1.0, 2.0}) EXPECT_TRUE(relNear(ref(w), s(w), 1e-6)) << "omega " << w;
     }
-    EXPECT_EQ(Spectrum::ittc(hs, P::Tz, tz).type(), Spectrum::Type::ITTC);
-    EXPECT_EQ(Spectrum::bretschneider(hs, P::Tz, tz).type(), Spectrum::Type::Bretschneider);
+    EXPECT_EQ(waves::ittc(hs, P::Tz, tz).type(), "ITTC");
+    EXPECT_EQ(waves::bretschneider(hs, P::Tz, tz).type(), "Bretschneider");
 }
 
 TEST(Spectrum, IttcMatchesItsPublishedForms) {
     const double hs = 4;
     // ITTC with Tz: S = 4 pi^3 Hs^2 / Tz^4 omega^-5 exp(-16 pi^3 / (Tz^4 omega^4)) (exact PM).
     const double tz = 7.5;
-    const Spectrum z = Spectrum::ittc(hs, Spectrum::Period::Tz, tz);
+    const Spectrum z = waves::ittc(hs, waves::Period::Tz, tz);
     for (double w : {0.4, 0.6, 0.8, 1.2, 2.0}) {
         const double expected = 4 * std::pow(pi, 3) * hs * hs / std::pow(tz, 4) * std::pow(w, -5) *
                                 std::exp(-16 * std::pow(pi, 3) / (std::pow(tz, 4) * std::pow(w, 4)));
@@ -228,7 +232,7 @@ TEST(Spectrum, IttcMatchesItsPublishedForms) {
     // ITTC 1978 with T1: S = 173 Hs^2 / T1^4 omega^-5 exp(-691 / (T1^4 omega^4)), constants rounded (exact:
     // 172.79 and 691.17), so agreement to a few 1e-3.
     const double t1 = 8;
-    const Spectrum one = Spectrum::ittc(hs, Spectrum::Period::T1, t1);
+    const Spectrum one = waves::ittc(hs, waves::Period::T1, t1);
     for (double w : {0.6, 0.7, 0.8, 1.0, 1.5}) {
         const double expected =
             173 * hs * hs / std::pow(t1, 4) * std::pow(w, -5) * std::exp(-691 / (std::pow(t1, 4) * std::pow(w, 4)));
@@ -238,8 +242,8 @@ TEST(Spectrum, IttcMatchesItsPublishedForms) {
 
 TEST(Spectrum, WindSpeedPiersonMoskowitz) {
     const double u = 20, g = 9.81;
-    const Spectrum s = Spectrum::piersonMoskowitzFromWind(u, g);
-    EXPECT_EQ(s.type(), Spectrum::Type::PiersonMoskowitz);
+    const Spectrum s = waves::piersonMoskowitzFromWind(u, g);
+    EXPECT_EQ(s.type(), "PiersonMoskowitz");
     EXPECT_NEAR(8.56269113149847, s.significantWaveHeight(), 1e-12);  // 0.21 U^2 / g
     EXPECT_TRUE(relNear(0.21 * u * u / g, 4 * std::sqrt(moment(s, 0, s.peakFrequency())), 1e-6));
     EXPECT_NEAR(0.4301685, s.peakFrequency(), 1e-12);  // 0.877 g / U
@@ -251,12 +255,12 @@ TEST(Spectrum, WindSpeedPiersonMoskowitz) {
         EXPECT_TRUE(relNear(original, s(w), 1e-2)) << "omega " << w;
     }
     // The default g is 9.81.
-    EXPECT_DOUBLE_EQ(Spectrum::piersonMoskowitzFromWind(u).significantWaveHeight(), s.significantWaveHeight());
+    EXPECT_DOUBLE_EQ(waves::piersonMoskowitzFromWind(u).significantWaveHeight(), s.significantWaveHeight());
 }
 
 TEST(Spectrum, CustomTableIsInterpolatedLinearlyAndZeroOutside) {
-    const Spectrum s = Spectrum::custom({0.5, 1.0, 1.5}, {0, 2, 0});  // a triangle of area 1: m0 = 1, Hs = 4
-    EXPECT_EQ(s.type(), Spectrum::Type::custom);
+    const Spectrum s = waves::customSpectrum({0.5, 1.0, 1.5}, {0, 2, 0});  // a triangle of area 1: m0 = 1, Hs = 4
+    EXPECT_EQ(s.type(), "custom");
     EXPECT_DOUBLE_EQ(4.0, s.significantWaveHeight());
     EXPECT_DOUBLE_EQ(1.0, s.peakFrequency());
     EXPECT_DOUBLE_EQ(1.0, s(0.75));
@@ -270,7 +274,7 @@ TEST(Spectrum, CustomTableIsInterpolatedLinearlyAndZeroOutside) {
     // An uneven table, non-zero at its ends: 4 sqrt(m0) against this file's Simpson on each segment.
     const std::vector<double> w = {0.2, 0.3, 0.55, 0.6, 0.9, 1.7, 2.5};
     const std::vector<double> d = {0.1, 0.8, 3.0, 2.9, 1.0, 0.2, 0.05};
-    const Spectrum t = Spectrum::custom(w, d);
+    const Spectrum t = waves::customSpectrum(w, d);
     double m0 = 0;
     for (std::size_t i = 1; i < w.size(); ++i) m0 += simpson([&](double x) { return t(x); }, w[i - 1], w[i], 64);
     EXPECT_TRUE(relNear(4 * std::sqrt(m0), t.significantWaveHeight(), 1e-12));
@@ -294,46 +298,80 @@ TEST(Spectrum, ZeroAtNonPositiveFrequenciesAndFiniteEverywhere) {
 }
 
 TEST(Spectrum, FactoriesRejectBadArguments) {
-    using P = Spectrum::Period;
-    EXPECT_THROW(Spectrum::jonswap(0, 10), std::invalid_argument);
-    EXPECT_THROW(Spectrum::jonswap(4, -1), std::invalid_argument);
-    EXPECT_THROW(Spectrum::jonswap(4, 10, 0.99), std::invalid_argument);
-    EXPECT_THROW(Spectrum::jonswap(4, 10, 100.5), std::invalid_argument);
-    EXPECT_THROW(Spectrum::jonswap(4, 10, 3.3, 0), std::invalid_argument);
-    EXPECT_THROW(Spectrum::jonswap(4, 10, 3.3, 0.07, 1.5), std::invalid_argument);
-    EXPECT_THROW(Spectrum::piersonMoskowitz(std::nan(""), 10), std::invalid_argument);
-    EXPECT_THROW(Spectrum::piersonMoskowitz(4, INFINITY), std::invalid_argument);
-    EXPECT_THROW(Spectrum::piersonMoskowitzFromWind(0), std::invalid_argument);
-    EXPECT_THROW(Spectrum::piersonMoskowitzFromWind(10, -9.81), std::invalid_argument);
-    EXPECT_THROW(Spectrum::ittc(4, P::Tz, 0), std::invalid_argument);
-    EXPECT_THROW(Spectrum::bretschneider(-4, P::T1, 8), std::invalid_argument);
-    EXPECT_THROW(Spectrum::custom({0.5}, {1}), std::invalid_argument);
-    EXPECT_THROW(Spectrum::custom({0.5, 1}, {1}), std::invalid_argument);
-    EXPECT_THROW(Spectrum::custom({1, 0.5}, {1, 1}), std::invalid_argument);
-    EXPECT_THROW(Spectrum::custom({0.5, 0.5}, {1, 1}), std::invalid_argument);
-    EXPECT_THROW(Spectrum::custom({-0.5, 0.5}, {1, 1}), std::invalid_argument);
-    EXPECT_THROW(Spectrum::custom({0.5, 1}, {1, -1}), std::invalid_argument);
-    EXPECT_THROW(Spectrum::custom({0.5, 1}, {0, 0}), std::invalid_argument);
+    using P = waves::Period;
+    EXPECT_THROW(waves::jonswap(0, 10), std::invalid_argument);
+    EXPECT_THROW(waves::jonswap(4, -1), std::invalid_argument);
+    EXPECT_THROW(waves::jonswap(4, 10, 0.99), std::invalid_argument);
+    EXPECT_THROW(waves::jonswap(4, 10, 100.5), std::invalid_argument);
+    EXPECT_THROW(waves::jonswap(4, 10, 3.3, 0), std::invalid_argument);
+    EXPECT_THROW(waves::jonswap(4, 10, 3.3, 0.07, 1.5), std::invalid_argument);
+    EXPECT_THROW(waves::piersonMoskowitz(std::nan(""), 10), std::invalid_argument);
+    EXPECT_THROW(waves::piersonMoskowitz(4, INFINITY), std::invalid_argument);
+    EXPECT_THROW(waves::piersonMoskowitzFromWind(0), std::invalid_argument);
+    EXPECT_THROW(waves::piersonMoskowitzFromWind(10, -9.81), std::invalid_argument);
+    EXPECT_THROW(waves::ittc(4, P::Tz, 0), std::invalid_argument);
+    EXPECT_THROW(waves::bretschneider(-4, P::T1, 8), std::invalid_argument);
+    EXPECT_THROW(waves::customSpectrum({0.5}, {1}), std::invalid_argument);
+    EXPECT_THROW(waves::customSpectrum({0.5, 1}, {1}), std::invalid_argument);
+    EXPECT_THROW(waves::customSpectrum({1, 0.5}, {1, 1}), std::invalid_argument);
+    EXPECT_THROW(waves::customSpectrum({0.5, 0.5}, {1, 1}), std::invalid_argument);
+    EXPECT_THROW(waves::customSpectrum({-0.5, 0.5}, {1, 1}), std::invalid_argument);
+    EXPECT_THROW(waves::customSpectrum({0.5, 1}, {1, -1}), std::invalid_argument);
+    EXPECT_THROW(waves::customSpectrum({0.5, 1}, {0, 0}), std::invalid_argument);
+}
+
+namespace {
+// A spectrum type written here, as a new one would be (docs/waves.md "Adding a spectrum"): S = a on [w1, w2].
+class BoxSpectrum : public waves::SpectrumModel {
+public:
+    BoxSpectrum(double a, double w1, double w2)
+        : SpectrumModel("box", 4 * std::sqrt(a * (w2 - w1)), 0.5 * (w1 + w2), "box: S " + std::to_string(a)),
+          a_(a),
+          w1_(w1),
+          w2_(w2) {}
+    double density(double omega) const override { return omega >= w1_ && omega <= w2_ ? a_ : 0; }
+
+private:
+    double a_, w1_, w2_;
+};
+}  // namespace
+
+TEST(Spectrum, ASpectrumTypeIsOneClassBehindTheSpectrumValue) {
+    // S = 0.25 m^2 s/rad on [-1, 3] rad/s: m0 over omega > 0 is 0.75, but the Hs it was built for is 4 sqrt(1) = 4.
+    const Spectrum s(std::make_shared<BoxSpectrum>(0.25, -1.0, 3.0));
+    EXPECT_EQ(s.type(), "box");
+    EXPECT_EQ(s(2.0), 0.25);
+    EXPECT_EQ(s(3.5), 0.0);
+    EXPECT_EQ(s(0.0), 0.0);  // a one-sided spectrum: nothing at omega <= 0, whatever the density says
+    EXPECT_EQ(s(-0.5), 0.0);
+    EXPECT_EQ(s(std::nan("")), 0.0);
+    EXPECT_EQ(s.significantWaveHeight(), 4.0);
+    EXPECT_EQ(s.peakFrequency(), 1.0);
+    EXPECT_DOUBLE_EQ(s.peakPeriod(), 2 * pi);
+    EXPECT_EQ(s.normalisation(), 1.0);
+    EXPECT_EQ(s.describe(), "box: S 0.250000");
+    const Spectrum copy = s;  // a value: copies evaluate the same spectrum
+    EXPECT_EQ(copy(1.5), 0.25);
 }
 
 TEST(Spectrum, DescribeNamesTheTypeAndParameters) {
-    EXPECT_CONTAINS(Spectrum::jonswap(4, 10).describe(), "JONSWAP: Hs 4 m, Tp 10 s");
-    EXPECT_CONTAINS(Spectrum::jonswap(4, 10).describe(), "gamma 3.3, sigmaA 0.07, sigmaB 0.09");
-    EXPECT_CONTAINS(Spectrum::jonswap(4, 10).describe(), "normalised by 0.65576 (DNV A_gamma 0.657344)");
-    EXPECT_CONTAINS(Spectrum::piersonMoskowitz(2, 8).describe(), "PiersonMoskowitz: Hs 2 m, Tp 8 s");
-    EXPECT_CONTAINS(Spectrum::piersonMoskowitzFromWind(20).describe(), "windSpeed 20 m/s");
-    EXPECT_CONTAINS(Spectrum::piersonMoskowitzFromWind(20).describe(), "Hs 8.56269 m");
-    EXPECT_CONTAINS(Spectrum::ittc(3, Spectrum::Period::Tz, 7).describe(), "ITTC: Hs 3 m, Tz 7 s -> Tp 9.8540");
-    EXPECT_CONTAINS(Spectrum::bretschneider(3, Spectrum::Period::T1, 7).describe(), "Bretschneider: Hs 3 m, T1 7 s");
-    EXPECT_CONTAINS(Spectrum::custom({0.5, 1.0, 1.5}, {0, 2, 0}).describe(), "custom: 3 points");
-    EXPECT_EQ(std::string("JONSWAP"), waves::typeName(Spectrum::Type::JONSWAP));
+    EXPECT_CONTAINS(waves::jonswap(4, 10).describe(), "JONSWAP: Hs 4 m, Tp 10 s");
+    EXPECT_CONTAINS(waves::jonswap(4, 10).describe(), "gamma 3.3, sigmaA 0.07, sigmaB 0.09");
+    EXPECT_CONTAINS(waves::jonswap(4, 10).describe(), "normalised by 0.65576 (DNV A_gamma 0.657344)");
+    EXPECT_CONTAINS(waves::piersonMoskowitz(2, 8).describe(), "PiersonMoskowitz: Hs 2 m, Tp 8 s");
+    EXPECT_CONTAINS(waves::piersonMoskowitzFromWind(20).describe(), "windSpeed 20 m/s");
+    EXPECT_CONTAINS(waves::piersonMoskowitzFromWind(20).describe(), "Hs 8.56269 m");
+    EXPECT_CONTAINS(waves::ittc(3, waves::Period::Tz, 7).describe(), "ITTC: Hs 3 m, Tz 7 s -> Tp 9.8540");
+    EXPECT_CONTAINS(waves::bretschneider(3, waves::Period::T1, 7).describe(), "Bretschneider: Hs 3 m, T1 7 s");
+    EXPECT_CONTAINS(waves::customSpectrum({0.5, 1.0, 1.5}, {0, 2, 0}).describe(), "custom: 3 points");
+    EXPECT_EQ(waves::jonswap(4, 10).type(), "JONSWAP");
 }
 
 // ------------------------------------------------------------------ direction weights
 
 namespace {
 SeaState seaState(double heading, double spreading) {
-    SeaState s{"test", Spectrum::piersonMoskowitz(1, 10)};
+    SeaState s{"test", waves::piersonMoskowitz(1, 10)};
     s.heading = heading;
     s.spreading = spreading;
     s.headingWhere = {"constant/waves", 7, 7, "waves/test/heading"};
@@ -455,7 +493,7 @@ TEST(ReadSeaStates, EveryKeyword) {
         &notes);
     ASSERT_EQ(7u, s.size());
     EXPECT_EQ("storm", s[0].name);
-    EXPECT_EQ(Spectrum::Type::JONSWAP, s[0].spectrum.type());
+    EXPECT_EQ("JONSWAP", s[0].spectrum.type());
     EXPECT_DOUBLE_EQ(4.0, s[0].spectrum.significantWaveHeight());
     EXPECT_DOUBLE_EQ(2 * pi / 10, s[0].spectrum.peakFrequency());
     EXPECT_TRUE(relNear(waves::jonswapNormalisation(2.5, 0.06, 0.1), s[0].spectrum.normalisation(), 1e-15));
@@ -467,10 +505,10 @@ TEST(ReadSeaStates, EveryKeyword) {
     EXPECT_EQ(10, s[0].headingWhere.firstLine);
     EXPECT_EQ("waves/storm/heading", s[0].headingWhere.path);
     // The JONSWAP of the file is the one built directly.
-    const Spectrum direct = Spectrum::jonswap(4, 10, 2.5, 0.06, 0.1);
+    const Spectrum direct = waves::jonswap(4, 10, 2.5, 0.06, 0.1);
     for (double w : {0.5, 0.6, 0.7}) EXPECT_DOUBLE_EQ(direct(w), s[0].spectrum(w));
 
-    EXPECT_EQ(Spectrum::Type::PiersonMoskowitz, s[1].spectrum.type());
+    EXPECT_EQ("PiersonMoskowitz", s[1].spectrum.type());
     EXPECT_DOUBLE_EQ(1.5, s[1].spectrum.significantWaveHeight());
     EXPECT_DOUBLE_EQ(14, s[1].spectrum.peakPeriod());
     EXPECT_DOUBLE_EQ(-45, s[1].heading);
@@ -483,14 +521,14 @@ TEST(ReadSeaStates, EveryKeyword) {
     EXPECT_EQ(14, s[1].headingWhere.firstLine);
     EXPECT_EQ(15, s[2].headingWhere.firstLine);  // not given: the dictionary
 
-    EXPECT_EQ(Spectrum::Type::Bretschneider, s[3].spectrum.type());
+    EXPECT_EQ("Bretschneider", s[3].spectrum.type());
     EXPECT_DOUBLE_EQ(waves::peakPeriodFromTz(7), s[3].spectrum.peakPeriod());
-    EXPECT_EQ(Spectrum::Type::ITTC, s[4].spectrum.type());
+    EXPECT_EQ("ITTC", s[4].spectrum.type());
     EXPECT_DOUBLE_EQ(waves::peakPeriodFromT1(7), s[4].spectrum.peakPeriod());
     EXPECT_DOUBLE_EQ(3600, s[4].duration);
     EXPECT_DOUBLE_EQ(9, s[5].spectrum.peakPeriod());
 
-    EXPECT_EQ(Spectrum::Type::custom, s[6].spectrum.type());
+    EXPECT_EQ("custom", s[6].spectrum.type());
     EXPECT_DOUBLE_EQ(4, s[6].spectrum.significantWaveHeight());
     EXPECT_DOUBLE_EQ(1, s[6].spectrum(0.75));
 
@@ -511,8 +549,8 @@ TEST(ReadSeaStates, DefaultsAreNoted) {
         "breeze { spectrum PiersonMoskowitz; windSpeed 10; }\n",
         &notes);
     ASSERT_EQ(2u, s.size());
-    for (double w : {0.5, 0.63, 0.7}) EXPECT_DOUBLE_EQ(Spectrum::jonswap(4, 10)(w), s[0].spectrum(w));
-    EXPECT_DOUBLE_EQ(Spectrum::piersonMoskowitzFromWind(10, 9.81).significantWaveHeight(),
+    for (double w : {0.5, 0.63, 0.7}) EXPECT_DOUBLE_EQ(waves::jonswap(4, 10)(w), s[0].spectrum(w));
+    EXPECT_DOUBLE_EQ(waves::piersonMoskowitzFromWind(10, 9.81).significantWaveHeight(),
                      s[1].spectrum.significantWaveHeight());
     std::string all;
     for (const std::string& n : notes) all += n + "\n";
