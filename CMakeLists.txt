@@ -43,7 +43,7 @@ target_compile_definitions(ofreqCore PUBLIC OFREQ_VERSION="${PROJECT_VERSION}")
 
 add_library(ofreqDictionary STATIC
   src/dictionary/Lexer.cpp src/dictionary/Dictionary.cpp src/dictionary/Parser.cpp
-  src/dictionary/ValueReader.cpp)
+  src/dictionary/ValueReader.cpp src/dictionary/Lookup.cpp)
 target_link_libraries(ofreqDictionary PUBLIC ofreqCore)
 
 add_library(ofreqModel STATIC

@@ -174,7 +174,10 @@ CaseModel readCase(const fs::path& caseDir) {
     m.caseDir = caseDir;
     {
         const dict::Dictionary control = dict::parseFile(caseDir, "system/controlDict", "controlDict");
-        m.control = readControl(control, m.notes, m.warnings);
+        Log log;
+        m.control = readControl(control, log);
+        m.notes = log.notes();
+        m.warnings = log.warnings();
     }
 
     const dict::Dictionary bodies = dict::parseFile(caseDir, "constant/bodies", "bodies");

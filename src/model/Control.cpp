@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dictionary/Lookup.hpp"
 #include "dictionary/ValueReader.hpp"
 
 namespace ofreq {
@@ -69,7 +70,7 @@ std::vector<double> readFrequencies(const dict::Entry& e) {
     return f;
 }
 
-std::vector<double> readDirections(const dict::Entry& e, std::vector<std::string>& warnings) {
+std::vector<double> readDirections(const dict::Entry& e, Log& log) {
     std::vector<double> v;
     dict::ValueReader r(e);
     r.open("the list of wave directions (degrees)");
@@ -87,8 +88,9 @@ std::vector<double> readDirections(const dict::Entry& e, std::vector<std::string
     const bool inRadianRange = std::all_of(v.begin(), v.end(), [&](double b) { return b >= 0 && b <= twoPi; });
     const bool whole = std::all_of(v.begin(), v.end(), [](double b) { return b == std::floor(b); });
     if (inRadianRange && !whole)
-        warnings.push_back(InputError::format(e.location(), "the directions all lie in [0, 2 pi] and are not all "
-                                                            "whole numbers: degrees expected; these look like radians"));
+        log.warning(InputError::format(e.location(),
+                                       "the directions all lie in [0, 2 pi] and are not all "
+                                       "whole numbers: degrees expected; these look like radians"));
     return v;
 }
 
@@ -100,7 +102,7 @@ SourceLocation Control::outputLocation(std::string_view name) const {
     return outputsWhere.empty() ? SourceLocation{"system/controlDict", 0, 0, "outputs"} : outputsWhere.front().second;
 }
 
-Control readControl(const dict::Dictionary& d, std::vector<std::string>& notes, std::vector<std::string>& warnings) {
+Control readControl(const dict::Dictionary& d, Log& log) {
     d.checkClass("dictionary");
     d.allowOnly({"application", "frequencies", "directions", "outputs", "writePrecision"});
     Control c;
@@ -115,16 +117,11 @@ Control readControl(const dict::Dictionary& d, std::vector<std::string>& notes, 
     else
         c.frequencies = readFrequencies(fe);
 
-    if (const dict::Entry* e = d.find("directions")) {
-        c.directionsAt = e->location();
-        if (isDatabaseWord(*e))
-            c.directionsFromDatabase = true;
-        else
-            c.directions = readDirections(*e, warnings);
-    } else {
-        c.directions = {0.0};
-        notes.push_back("controlDict: directions not given, using the default (0)");
-    }
+    c.directions = dict::lookupOrDefault(d, "directions", std::vector<double>{0.0}, log, [&](const dict::Entry& e) {
+        c.directionsAt = e.location();
+        c.directionsFromDatabase = isDatabaseWord(e);
+        return c.directionsFromDatabase ? std::vector<double>{} : readDirections(e, log);
+    });
 
     if (const dict::Entry* e = d.find("outputs")) {
         dict::ValueReader r(*e);
@@ -152,22 +149,20 @@ Control readControl(const dict::Dictionary& d, std::vector<std::string>& notes, 
         if (seen.empty()) throw InputError(e->location(), "found an empty list, expected at least one output");
         if (c.outputs.empty()) {
             c.outputs = {Quantity::motion};
-            notes.push_back("controlDict: outputs names no response quantity, writing motion as well");
+            log.note("controlDict: outputs names no response quantity, writing motion as well");
         }
     } else {
         c.outputs = {Quantity::motion};
-        notes.push_back("controlDict: outputs not given, using the default (motion)");
+        log.note("controlDict: outputs not given, using the default (motion)");
     }
 
-    if (const dict::Entry* e = d.find("writePrecision")) {
-        const double p = dict::readNumber(*e);
+    c.writePrecision = dict::lookupOrDefault(d, "writePrecision", c.writePrecision, log, [](const dict::Entry& e) {
+        const double p = dict::readNumber(e);
         if (p != std::floor(p) || p < 1 || p > 17)
-            throw InputError(e->location(), "found " + std::string(e->tokens()[0].text) +
-                                                ", expected a whole number of significant digits from 1 to 17");
-        c.writePrecision = static_cast<int>(p);
-    } else {
-        notes.push_back("controlDict: writePrecision not given, using the default 10");
-    }
+            throw InputError(e.location(), "found " + std::string(e.tokens()[0].text) +
+                                               ", expected a whole number of significant digits from 1 to 17");
+        return static_cast<int>(p);
+    });
     return c;
 }
 

@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/Log.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "model/Quantity.hpp"
 
@@ -38,8 +39,8 @@ struct Control {
     SourceLocation outputLocation(std::string_view name) const;
 };
 
-// Reads system/controlDict. `notes` receives one line for every default taken, `warnings` what looks wrong
+// Reads system/controlDict. `log` receives one note for every default taken and a warning for what looks wrong
 // but is allowed (directions that look like radians). A `database` grid is left to resolveDatabaseGrid.
-Control readControl(const dict::Dictionary& d, std::vector<std::string>& notes, std::vector<std::string>& warnings);
+Control readControl(const dict::Dictionary& d, Log& log);
 
 }  // namespace ofreq

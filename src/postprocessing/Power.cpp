@@ -4,6 +4,7 @@
 #include <unordered_set>
 
 #include "core/Names.hpp"
+#include "dictionary/Lookup.hpp"
 #include "dictionary/Parser.hpp"
 #include "dictionary/ValueReader.hpp"
 #include "model/Quantity.hpp"
@@ -11,14 +12,15 @@
 
 namespace ofreq {
 
-PowerSettings readPower(const std::filesystem::path& caseDir, const CaseModel& model, std::vector<std::string>& notes) {
+PowerSettings readPower(const std::filesystem::path& caseDir, const CaseModel& model, Log& log) {
     const dict::Dictionary d = parseOutputInput(caseDir, model.control, "constant/power", "power", "power");
     d.checkClass("dictionary");
     PowerSettings s;
-    if (const dict::Entry* e = d.find("rho")) s.rho = dict::readPositive(*e, "water density in kg/m^3");
-    else notes.push_back("constant/power: rho not given, using 1025 kg/m^3");
-    if (const dict::Entry* e = d.find("g")) s.g = dict::readPositive(*e, "gravity in m/s^2");
-    else notes.push_back("constant/power: g not given, using 9.81 m/s^2");
+    s.rho = dict::lookupOrDefault(
+        d, "rho", s.rho, log, [](const dict::Entry& e) { return dict::readPositive(e, "water density in kg/m^3"); },
+        "kg/m^3");
+    s.g = dict::lookupOrDefault(
+        d, "g", s.g, log, [](const dict::Entry& e) { return dict::readPositive(e, "gravity in m/s^2"); }, "m/s^2");
     // The names of the forces that the bodies use, by kind, once (not per absorber force: O(N), not O(N^2)).
     std::unordered_set<std::string_view> absorbing, active;
     for (const Body& b : model.bodies) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "assembly/GlobalSystem.hpp"
+#include "core/Log.hpp"
 
 namespace ofreq {
 
@@ -21,8 +22,8 @@ struct PowerSettings {
 };
 
 // constant/power: `rho R; g G; <name> { forces (f1 f2 ...); }`. InputError for an unknown force, a force of type
-// active, or one that no body uses.
-PowerSettings readPower(const std::filesystem::path& caseDir, const CaseModel& model, std::vector<std::string>& notes);
+// active, or one that no body uses. `log` receives a note for each default taken (rho, g).
+PowerSettings readPower(const std::filesystem::path& caseDir, const CaseModel& model, Log& log);
 
 // P = -1/2 Re sum conj(V) . F over every body and every force of the absorber, F = -sum_v (i omega)^v K_v X the
 // force it exerts (on the linked body's motion for a crossBody force) and V = i omega X the body's velocity:

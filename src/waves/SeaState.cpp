@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "core/Names.hpp"
+#include "dictionary/Lookup.hpp"
 #include "dictionary/ValueReader.hpp"
 #include "waves/SpectrumReader.hpp"
 #include "waves/spectra/Custom.hpp"
@@ -46,14 +47,14 @@ const SpectrumType& readType(const dict::Entry& e) {
     throw InputError(e.location(), "found the unknown spectrum type '" + w + "', expected one of: " + names);
 }
 
-SeaState readSeaState(const dict::Entry& entry, std::vector<std::string>& notes) {
+SeaState readSeaState(const dict::Entry& entry, Log& log) {
     checkPathName(entry.keyword(), entry.location(), "sea state");
     const dict::Dictionary& d = entry.dict();
     const SpectrumType& type = readType(d.lookup("spectrum"));
     std::vector<std::string> allowed = {"spectrum", "heading", "spreading", "duration"};
     allowed.insert(allowed.end(), type.keywords.begin(), type.keywords.end());
     d.allowOnly(allowed);
-    Spectrum spectrum = type.read(d, notes);
+    Spectrum spectrum = type.read(d, log);
     // The largest density, at the peak omega_p: finite, else every response spectrum would be inf or nan (a tiny
     // Tp with a large Hs: S(omega_p) = 5/16 Hs^2 / omega_p e^-1.25 for the Pierson-Moskowitz shape).
     if (const double peak = spectrum(spectrum.peakFrequency()); !std::isfinite(peak)) {
@@ -66,20 +67,21 @@ SeaState readSeaState(const dict::Entry& entry, std::vector<std::string>& notes)
     SeaState s{entry.keyword(), std::move(spectrum)};
     s.where = d.location();
     s.headingWhere = d.location();
-    if (const dict::Entry* e = d.find("heading")) {
-        s.heading = dict::readNumber(*e);  // finite: nan and inf are errors
-        s.headingWhere = e->location();
-    } else {
-        notes.push_back(d.path() + ": heading not given, using the default 0 degrees");
-    }
+    s.heading = dict::lookupOrDefault(
+        d, "heading", s.heading, log,
+        [&](const dict::Entry& e) {
+            s.headingWhere = e.location();
+            return dict::readNumber(e);  // finite: nan and inf are errors
+        },
+        "degrees");
     if (const dict::Entry* e = d.find("spreading"))
         s.spreading = dict::readNonNegative(*e, "spreading exponent s of cos^2s (0: long-crested)");
     else
-        notes.push_back(d.path() + ": spreading not given, long-crested (spreading 0)");
+        log.note(d.path() + ": spreading not given, long-crested (spreading 0)");
     if (const dict::Entry* e = d.find("duration"))
         s.duration = dict::readPositive(*e, "duration (s)");
     else
-        notes.push_back(d.path() + ": duration not given, no most probable maximum");
+        log.note(d.path() + ": duration not given, no most probable maximum");
     return s;
 }
 
@@ -91,12 +93,12 @@ std::string listOf(const std::vector<double>& v) {
 
 }  // namespace
 
-std::vector<SeaState> readSeaStates(const dict::Dictionary& waves, std::vector<std::string>& notes) {
+std::vector<SeaState> readSeaStates(const dict::Dictionary& waves, Log& log) {
     waves.checkClass("dictionary");
     std::vector<SeaState> out;
     for (const dict::Entry& e : waves.entries()) {
         if (e.keyword() == "FoamFile") continue;
-        out.push_back(readSeaState(e, notes));
+        out.push_back(readSeaState(e, log));
     }
     if (out.empty())
         throw InputError(waves.location(),
@@ -106,8 +108,8 @@ std::vector<SeaState> readSeaStates(const dict::Dictionary& waves, std::vector<s
 }
 
 std::vector<SeaState> readSeaStates(const dict::Dictionary& waves) {
-    std::vector<std::string> notes;
-    return readSeaStates(waves, notes);
+    Log log;
+    return readSeaStates(waves, log);
 }
 
 double frequencyCoverage(const SeaState& s, double m0, const std::vector<double>& frequencies) {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/Errors.hpp"
+#include "core/Log.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "waves/Spectrum.hpp"
 
@@ -21,9 +22,9 @@ struct SeaState {
 };
 
 // Reads constant/waves: one sub-dictionary per sea state, in the order written; at least one. Every failure is
-// an InputError naming the file, line, keyword path, what was found and what was expected. `notes` receives one
-// line for every default taken.
-std::vector<SeaState> readSeaStates(const dict::Dictionary& waves, std::vector<std::string>& notes);
+// an InputError naming the file, line, keyword path, what was found and what was expected. `log` receives one
+// note for every default taken.
+std::vector<SeaState> readSeaStates(const dict::Dictionary& waves, Log& log);
 std::vector<SeaState> readSeaStates(const dict::Dictionary& waves);
 
 // Weights of the case's directions (degrees) for a sea state, summing to 1, one per direction in the order given.

@@ -3,15 +3,15 @@
 // spectrum type, Hs with its m0 check, the number format of their messages. Each reader takes the sea state's
 // dictionary (its keywords already checked against the type's list) and gives the spectrum or an InputError.
 #include <string>
-#include <vector>
 
+#include "core/Log.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "waves/Spectrum.hpp"
 
 namespace ofreq::waves {
 
-// `notes` receives one line for every default taken.
-using SpectrumReader = Spectrum (*)(const dict::Dictionary& seaState, std::vector<std::string>& notes);
+// `log` receives one note for every default taken.
+using SpectrumReader = Spectrum (*)(const dict::Dictionary& seaState, Log& log);
 
 namespace reading {
 

@@ -12,6 +12,7 @@ endfunction()
 
 ofreq_unit_test(coreTest CoreTest.cpp)
 ofreq_unit_test(dictionaryTest DictionaryTest.cpp)
+ofreq_unit_test(lookupTest LookupTest.cpp)
 ofreq_unit_test(modelTest ModelTest.cpp)
 ofreq_unit_test(hydroTest HydroTest.cpp)
 ofreq_unit_test(assemblyTest AssemblyTest.cpp)

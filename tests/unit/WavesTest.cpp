@@ -458,9 +458,11 @@ const char* wavesHeader =
     "FoamFile { version 2.0; format ascii; class dictionary; location \"constant\"; object waves; }\n";
 
 std::vector<SeaState> read(const std::string& body, std::vector<std::string>* notes = nullptr) {
-    std::vector<std::string> ignored;
-    return waves::readSeaStates(dict::parseString(wavesHeader + body, "constant/waves", "waves"),
-                                notes ? *notes : ignored);
+    Log log;
+    std::vector<SeaState> s =
+        waves::readSeaStates(dict::parseString(wavesHeader + body, "constant/waves", "waves"), log);
+    if (notes) *notes = log.notes();
+    return s;
 }
 
 InputError readError(const std::string& body) {

@@ -56,14 +56,14 @@ int run(const std::string& caseDir, unsigned threads) {
     for (const std::string& w : model.warnings) std::cout << "warning: " << w << '\n';
     PowerSettings power;
     if (model.control.extra.power) {
-        std::vector<std::string> notes;
+        Log notes;
         power = readPower(caseDir, model, notes);
-        for (const std::string& n : notes) std::cout << n << '\n';
+        notes.print(std::cout);
         std::cout << "read constant/power: " << power.absorbers.size() << " absorbers\n";
     }
     std::vector<SeaStateRun> seaStates;
     if (model.control.extra.statistics) {
-        std::vector<std::string> notes;
+        Log notes;
         const dict::Dictionary waves =
             parseOutputInput(caseDir, model.control, "constant/waves", "waves", "statistics");
         for (waves::SeaState& st : waves::readSeaStates(waves, notes)) {
@@ -74,7 +74,7 @@ int run(const std::string& caseDir, unsigned threads) {
                                                     model.control.frequencies);
             seaStates.push_back(std::move(run));
         }
-        for (const std::string& n : notes) std::cout << n << '\n';
+        notes.print(std::cout);
         for (const SeaStateRun& r : seaStates) {
             std::printf("sea state %s: %s; the run's frequencies hold %.4f of its m0\n", r.state.name.c_str(),
                         r.state.spectrum.describe().c_str(), r.coverage);

@@ -53,7 +53,7 @@ Spectrum customSpectrum(std::vector<double> omega, std::vector<double> density) 
         std::make_shared<CustomSpectrum>(std::move(omega), std::move(density), hs, omegaP, std::move(description)));
 }
 
-Spectrum readCustom(const dict::Dictionary& d, std::vector<std::string>&) {
+Spectrum readCustom(const dict::Dictionary& d, Log&) {
     using reading::num;
     const dict::Entry& e = reading::required(d, "table", "a custom sea state needs table ((omega S) ...)");
     dict::ValueReader r(e);

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "core/Log.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "waves/Spectrum.hpp"
 
@@ -28,6 +29,6 @@ private:
 Spectrum customSpectrum(std::vector<double> omega, std::vector<double> density);
 
 // table ((omega S) ...): omega in rad/s, >= 0, strictly increasing; S in m^2 s/rad, >= 0.
-Spectrum readCustom(const dict::Dictionary& d, std::vector<std::string>& notes);
+Spectrum readCustom(const dict::Dictionary& d, Log& log);
 
 }  // namespace ofreq::waves

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dictionary/Lookup.hpp"
 #include "dictionary/ValueReader.hpp"
 #include "waves/SpectrumReader.hpp"
 #include "waves/spectra/PiersonMoskowitz.hpp"
@@ -55,17 +56,22 @@ double enhancementExponent(double x, double sigmaA, double sigmaB) {
 }
 
 // A sigma of the JONSWAP peak width, in (0, 1].
-double readSigma(const dict::Dictionary& d, const char* keyword, double fallback, std::vector<std::string>& notes) {
-    const dict::Entry* e = d.find(keyword);
-    if (!e) {
-        notes.push_back(d.path() + ": " + keyword + " not given, using the default " + reading::num(fallback));
-        return fallback;
-    }
-    const double s = dict::readPositive(*e, "peak width (0 < sigma <= 1)");
+double readSigma(const dict::Entry& e) {
+    const double s = dict::readPositive(e, "peak width (0 < sigma <= 1)");
     if (s > 1)
-        throw InputError(e->location(), "found " + std::string(keyword) + " " + std::string(e->tokens()[0].text) +
-                                            ", expected a peak width 0 < sigma <= 1 (DNV: sigmaA 0.07, sigmaB 0.09)");
+        throw InputError(e.location(), "found " + e.keyword() + " " + std::string(e.tokens()[0].text) +
+                                           ", expected a peak width 0 < sigma <= 1 (DNV: sigmaA 0.07, sigmaB 0.09)");
     return s;
+}
+
+// The peak enhancement factor, in [1, 100].
+double readGamma(const dict::Entry& e) {
+    const double gamma = dict::readNumber(e);
+    if (!(gamma >= 1 && gamma <= 100))
+        throw InputError(e.location(), "found gamma " + std::string(e.tokens()[0].text) +
+                                           ", expected a peak enhancement factor 1 <= gamma <= 100 (1 is "
+                                           "Pierson-Moskowitz; DNV-RP-C205 gives 1 to 7, mean 3.3)");
+    return gamma;
 }
 
 }  // namespace
@@ -113,22 +119,13 @@ Spectrum jonswap(double hs, double tp, double gamma, double sigmaA, double sigma
                                                   num(norm) + " (DNV A_gamma " + num(dnvAGamma(gamma)) + ")"));
 }
 
-Spectrum readJonswap(const dict::Dictionary& d, std::vector<std::string>& notes) {
+Spectrum readJonswap(const dict::Dictionary& d, Log& log) {
     const std::string hint = "a JONSWAP sea state needs Hs and Tp";
     const double hs = reading::readHs(d, hint);
     const double tp = dict::readPositive(reading::required(d, "Tp", hint), "peak period Tp (s)");
-    double gamma = 3.3;
-    if (const dict::Entry* e = d.find("gamma")) {
-        gamma = dict::readNumber(*e);
-        if (!(gamma >= 1 && gamma <= 100))
-            throw InputError(e->location(), "found gamma " + std::string(e->tokens()[0].text) +
-                                                ", expected a peak enhancement factor 1 <= gamma <= 100 (1 is "
-                                                "Pierson-Moskowitz; DNV-RP-C205 gives 1 to 7, mean 3.3)");
-    } else {
-        notes.push_back(d.path() + ": gamma not given, using the default 3.3");
-    }
-    const double sigmaA = readSigma(d, "sigmaA", 0.07, notes);
-    const double sigmaB = readSigma(d, "sigmaB", 0.09, notes);
+    const double gamma = dict::lookupOrDefault(d, "gamma", jonswapDefaults.gamma, log, readGamma);
+    const double sigmaA = dict::lookupOrDefault(d, "sigmaA", jonswapDefaults.sigmaA, log, readSigma);
+    const double sigmaB = dict::lookupOrDefault(d, "sigmaB", jonswapDefaults.sigmaB, log, readSigma);
     return jonswap(hs, tp, gamma, sigmaA, sigmaB);
 }
 

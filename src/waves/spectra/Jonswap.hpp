@@ -4,10 +4,18 @@
 #include <string>
 #include <vector>
 
+#include "core/Log.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "waves/Spectrum.hpp"
 
 namespace ofreq::waves {
+
+// DNV-RP-C205's values, the defaults of a sea state that does not give them: the mean peak enhancement factor and
+// the peak widths below and above omega_p.
+struct JonswapShape {
+    double gamma = 3.3, sigmaA = 0.07, sigmaB = 0.09;
+};
+inline constexpr JonswapShape jonswapDefaults{};
 
 class Jonswap : public SpectrumModel {
 public:
@@ -26,15 +34,17 @@ private:
 };
 
 // Hs in m, Tp in s; gamma in [1, 100], sigmaA and sigmaB in (0, 1] (std::invalid_argument otherwise).
-Spectrum jonswap(double hs, double tp, double gamma = 3.3, double sigmaA = 0.07, double sigmaB = 0.09);
+Spectrum jonswap(double hs, double tp, double gamma = jonswapDefaults.gamma, double sigmaA = jonswapDefaults.sigmaA,
+                 double sigmaB = jonswapDefaults.sigmaB);
 
 // 1 / I with I = int_0^inf 5 x^-5 exp(-5/4 x^-4) gamma^r(x) dx (x = omega / omega_p), the exact factor that makes
 // 4 sqrt(m0) = Hs for JONSWAP; see docs/waves.md for how it is integrated.
-double jonswapNormalisation(double gamma, double sigmaA = 0.07, double sigmaB = 0.09);
+double jonswapNormalisation(double gamma, double sigmaA = jonswapDefaults.sigmaA,
+                            double sigmaB = jonswapDefaults.sigmaB);
 // DNV-RP-C205's approximation of it, A_gamma = 1 - 0.287 ln(gamma).
 double dnvAGamma(double gamma);
 
 // Hs, Tp and optionally gamma, sigmaA, sigmaB.
-Spectrum readJonswap(const dict::Dictionary& d, std::vector<std::string>& notes);
+Spectrum readJonswap(const dict::Dictionary& d, Log& log);
 
 }  // namespace ofreq::waves

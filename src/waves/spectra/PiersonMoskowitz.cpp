@@ -3,6 +3,7 @@
 #include <cfloat>
 #include <cmath>
 
+#include "dictionary/Lookup.hpp"
 #include "dictionary/ValueReader.hpp"
 #include "waves/SpectrumReader.hpp"
 
@@ -50,7 +51,7 @@ Spectrum piersonMoskowitzFromWind(double windSpeed, double g) {
                   " rad/s = 0.877 g/U)");
 }
 
-Spectrum readPiersonMoskowitz(const dict::Dictionary& d, std::vector<std::string>& notes) {
+Spectrum readPiersonMoskowitz(const dict::Dictionary& d, Log& log) {
     using reading::required;
     const dict::Entry* wind = d.find("windSpeed");
     if (!wind) {
@@ -67,11 +68,9 @@ Spectrum readPiersonMoskowitz(const dict::Dictionary& d, std::vector<std::string
             throw InputError(e->location(), "found " + std::string(k) +
                                                 " together with windSpeed, expected either Hs and Tp or windSpeed");
     const double u = dict::readPositive(*wind, "wind speed at 19.5 m (m/s)");
-    double g = 9.81;
-    if (const dict::Entry* e = d.find("g"))
-        g = dict::readPositive(*e, "gravitational acceleration g (m/s^2)");
-    else
-        notes.push_back(d.path() + ": g not given, using the default 9.81");
+    const double g = dict::lookupOrDefault(d, "g", standardGravity, log, [](const dict::Entry& e) {
+        return dict::readPositive(e, "gravitational acceleration g (m/s^2)");
+    });
     // The derived Hs = 0.21 U^2/g and omega_p = 0.877 g/U must be finite and positive: the error is at windSpeed,
     // the keyword that gave them.
     const std::string found =

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/Log.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "waves/Spectrum.hpp"
 
@@ -20,12 +21,15 @@ public:
     double density(double omega) const override { return piersonMoskowitzShape(hs, omegaP, omega); }
 };
 
+// m/s^2: the g of a wind-speed spectrum that does not give one.
+inline constexpr double standardGravity = 9.81;
+
 // Hs in m, Tp in s.
 Spectrum piersonMoskowitz(double hs, double tp);
 // Fully developed sea from the wind speed U at 19.5 m (m/s): Hs = 0.21 U^2 / g, omega_p = 0.877 g / U.
-Spectrum piersonMoskowitzFromWind(double windSpeed, double g = 9.81);
+Spectrum piersonMoskowitzFromWind(double windSpeed, double g = standardGravity);
 
 // Hs and Tp, or windSpeed and optionally g.
-Spectrum readPiersonMoskowitz(const dict::Dictionary& d, std::vector<std::string>& notes);
+Spectrum readPiersonMoskowitz(const dict::Dictionary& d, Log& log);
 
 }  // namespace ofreq::waves

@@ -76,11 +76,11 @@ Spectrum ittc(double hs, Period given, double period) {
     return pmFamily("ITTC", hs, given, period);
 }
 
-Spectrum readBretschneider(const dict::Dictionary& d, std::vector<std::string>&) {
+Spectrum readBretschneider(const dict::Dictionary& d, Log&) {
     return readPmFamily(d, "Bretschneider");
 }
 
-Spectrum readIttc(const dict::Dictionary& d, std::vector<std::string>&) {
+Spectrum readIttc(const dict::Dictionary& d, Log&) {
     return readPmFamily(d, "ITTC");
 }
 

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/Log.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "waves/Spectrum.hpp"
 
@@ -24,7 +25,7 @@ Spectrum bretschneider(double hs, Period given, double period);
 Spectrum ittc(double hs, Period given, double period);
 
 // Hs and exactly one of Tp, Tz, T1.
-Spectrum readBretschneider(const dict::Dictionary& d, std::vector<std::string>& notes);
-Spectrum readIttc(const dict::Dictionary& d, std::vector<std::string>& notes);
+Spectrum readBretschneider(const dict::Dictionary& d, Log& log);
+Spectrum readIttc(const dict::Dictionary& d, Log& log);
 
 }  // namespace ofreq::waves

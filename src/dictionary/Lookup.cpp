@@ -1,0 +1,29 @@
+#include "dictionary/Lookup.hpp"
+
+#include <cstdio>
+
+namespace ofreq::dict {
+
+std::string defaultText(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.10g", v);
+    return buf;
+}
+
+std::string defaultText(int v) {
+    return std::to_string(v);
+}
+
+std::string defaultText(const std::vector<double>& v) {
+    std::string s = "(";
+    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? " " : "") + defaultText(v[i]);
+    return s + ")";
+}
+
+void noteDefault(Log& log, const Dictionary& d, std::string_view key, const std::string& value, std::string_view unit) {
+    std::string text = d.path() + ": " + std::string(key) + " not given, using the default " + value;
+    if (!unit.empty()) text += " " + std::string(unit);
+    log.note(std::move(text));
+}
+
+}  // namespace ofreq::dict
