@@ -10,7 +10,9 @@
 
 namespace ofreq::dict {
 
-// How a default is written in its note: numbers as %.10g (0.07, 9.81, 3.3), a list of numbers as (a b c).
+// How a default is written in its note: numbers as %.10g (0.07, 9.81, 3.3), a list of numbers as (a b c). A type
+// of a higher module gives its own defaultText in its namespace, where lookupOrDefault finds it (argument-dependent
+// lookup), as model/Quantity.hpp does.
 std::string defaultText(double v);
 std::string defaultText(int v);
 std::string defaultText(const std::vector<double>& v);

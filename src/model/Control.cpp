@@ -94,6 +94,48 @@ std::vector<double> readDirections(const dict::Entry& e, Log& log) {
     return v;
 }
 
+// outputs (...): the response quantities, in order; the other outputs switch c.extra on. Where each name was
+// read goes to c.outputsWhere.
+std::vector<Quantity> readOutputs(const dict::Entry& e, Control& c, Log& log) {
+    static const std::pair<const char*, bool OutputSwitches::*> switches[] = {
+        {"points", &OutputSwitches::points},
+        {"forces", &OutputSwitches::forces},
+        {"naturalFrequencies", &OutputSwitches::naturalFrequencies},
+        {"power", &OutputSwitches::power},
+        {"statistics", &OutputSwitches::statistics}};
+    std::vector<Quantity> quantities;
+    dict::ValueReader r(e);
+    r.open("the list of outputs");
+    std::vector<std::string> seen;
+    while (!r.closeIfNext()) {
+        const dict::Token& t = r.peek();
+        const std::string w(r.word("an output name"));
+        for (const std::string& o : seen)
+            if (o == w) r.fail(t, "found the output " + w + " twice, expected each once");
+        seen.push_back(w);
+        c.outputsWhere.emplace_back(w, SourceLocation{e.location().file, t.line, t.line, r.pathOf(t)});
+        const auto other =
+            std::find_if(std::begin(switches), std::end(switches), [&](const auto& o) { return w == o.first; });
+        if (other != std::end(switches)) {
+            c.extra.*other->second = true;
+            continue;
+        }
+        const std::optional<Quantity> q = Quantity::parse(w);
+        if (!q)
+            r.fail(t, "found the unknown output '" + w +
+                          "', expected motion, velocity, acceleration, derivative<N> "
+                          "(N = 3 to 99), points, forces, power, statistics or naturalFrequencies");
+        quantities.push_back(*q);
+    }
+    r.finish();
+    if (seen.empty()) throw InputError(e.location(), "found an empty list, expected at least one output");
+    if (quantities.empty()) {
+        quantities = {Quantity::motion};
+        log.note("controlDict: outputs names no response quantity, writing motion as well");
+    }
+    return quantities;
+}
+
 }  // namespace
 
 SourceLocation Control::outputLocation(std::string_view name) const {
@@ -123,38 +165,8 @@ Control readControl(const dict::Dictionary& d, Log& log) {
         return c.directionsFromDatabase ? std::vector<double>{} : readDirections(e, log);
     });
 
-    if (const dict::Entry* e = d.find("outputs")) {
-        dict::ValueReader r(*e);
-        r.open("the list of outputs");
-        std::vector<std::string> seen;
-        while (!r.closeIfNext()) {
-            const dict::Token& t = r.peek();
-            const std::string w(r.word("an output name"));
-            for (const std::string& o : seen)
-                if (o == w) r.fail(t, "found the output " + w + " twice, expected each once");
-            seen.push_back(w);
-            c.outputsWhere.emplace_back(w, SourceLocation{e->location().file, t.line, t.line, r.pathOf(t)});
-            if (w == "points") { c.extra.points = true; continue; }
-            if (w == "forces") { c.extra.forces = true; continue; }
-            if (w == "naturalFrequencies") { c.extra.naturalFrequencies = true; continue; }
-            if (w == "power") { c.extra.power = true; continue; }
-            if (w == "statistics") { c.extra.statistics = true; continue; }
-            const std::optional<Quantity> q = Quantity::parse(w);
-            if (!q)
-                r.fail(t, "found the unknown output '" + w + "', expected motion, velocity, acceleration, derivative<N> "
-                          "(N = 3 to 99), points, forces, power, statistics or naturalFrequencies");
-            c.outputs.push_back(*q);
-        }
-        r.finish();
-        if (seen.empty()) throw InputError(e->location(), "found an empty list, expected at least one output");
-        if (c.outputs.empty()) {
-            c.outputs = {Quantity::motion};
-            log.note("controlDict: outputs names no response quantity, writing motion as well");
-        }
-    } else {
-        c.outputs = {Quantity::motion};
-        log.note("controlDict: outputs not given, using the default (motion)");
-    }
+    c.outputs = dict::lookupOrDefault(d, "outputs", std::vector<Quantity>{Quantity::motion}, log,
+                                      [&](const dict::Entry& e) { return readOutputs(e, c, log); });
 
     c.writePrecision = dict::lookupOrDefault(d, "writePrecision", c.writePrecision, log, [](const dict::Entry& e) {
         const double p = dict::readNumber(e);

@@ -57,6 +57,12 @@ std::string Quantity::unit(const char* base) const {
     }
 }
 
+std::string defaultText(const std::vector<Quantity>& quantities) {
+    std::string s = "(";
+    for (const Quantity& q : quantities) s += (s.size() > 1 ? " " : "") + q.name();
+    return s + ")";
+}
+
 std::complex<double> derivativeFactor(int v, double omega) {
     std::complex<double> f(1.0, 0.0);
     for (int k = 0; k < v; ++k) f *= std::complex<double>(0.0, omega);

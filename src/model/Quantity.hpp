@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace ofreq {
 
@@ -41,5 +42,8 @@ private:
 inline constexpr const Quantity Quantity::motion{0};
 inline constexpr const Quantity Quantity::velocity{1};
 inline constexpr const Quantity Quantity::acceleration{2};
+
+// (motion velocity ...): a list of quantities as dict::lookupOrDefault notes it when it is the default taken.
+std::string defaultText(const std::vector<Quantity>& quantities);
 
 }  // namespace ofreq

@@ -125,9 +125,9 @@ TEST(ModelControl, DefaultsAreTakenAndLogged) {
     ASSERT_EQ(m.control.outputs.size(), 1u);
     EXPECT_EQ(m.control.outputs[0], Quantity::motion);
     EXPECT_EQ(m.control.writePrecision, 10);
-    EXPECT_TRUE(noteContains(m, "directions not given"));
-    EXPECT_TRUE(noteContains(m, "outputs not given"));
-    EXPECT_TRUE(noteContains(m, "writePrecision not given"));
+    EXPECT_TRUE(noteContains(m, "controlDict: directions not given, using the default (0)"));
+    EXPECT_TRUE(noteContains(m, "controlDict: outputs not given, using the default (motion)"));
+    EXPECT_TRUE(noteContains(m, "controlDict: writePrecision not given, using the default 10"));
     EXPECT_TRUE(m.warnings.empty());
 }
 
@@ -251,6 +251,9 @@ TEST(ModelQuantity, ParseNamesEveryOrderAndRoundTrips) {
     }
     for (Quantity q : {Quantity::motion, Quantity::velocity, Quantity::acceleration})
         EXPECT_EQ(Quantity::parse(q.name()), q);
+    // A list as an outputs entry writes it, for the note of a default.
+    EXPECT_EQ(defaultText({Quantity::velocity, *Quantity::parse("derivative3")}), "(velocity derivative3)");
+    EXPECT_EQ(defaultText({Quantity::motion}), "(motion)");
 }
 
 TEST(ModelQuantity, ParseRefusesWhatIsNotAResponseQuantity) {
