@@ -57,7 +57,7 @@ target_compile_definitions(ofreqCore PUBLIC OFREQ_VERSION="${PROJECT_VERSION}")
 
 add_library(ofreqDictionary STATIC
   src/dictionary/Lexer.cpp src/dictionary/Dictionary.cpp src/dictionary/Parser.cpp
-  src/dictionary/ValueReader.cpp src/dictionary/DofList.cpp)
+  src/dictionary/ValueReader.cpp src/dictionary/DofList.cpp src/dictionary/Lookup.cpp)
 target_link_libraries(ofreqDictionary PUBLIC ofreqCore)
 
 # The hydrodynamic database (constant/hydroData): reading, interpolation, symmetry.
@@ -65,10 +65,12 @@ add_library(ofreqHydro STATIC src/hydro/HydroDatabase.cpp src/hydro/Interpolatio
 target_link_libraries(ofreqHydro PUBLIC ofreqDictionary)
 
 add_library(ofreqModel STATIC
-  src/model/Control.cpp src/model/Bodies.cpp src/model/Forces.cpp src/model/CaseModel.cpp)
+  src/model/Quantity.cpp src/model/Control.cpp src/model/Bodies.cpp src/model/Forces.cpp src/model/CaseModel.cpp)
 target_link_libraries(ofreqModel PUBLIC ofreqHydro)
 
-add_library(ofreqWaves STATIC src/waves/Spectrum.cpp src/waves/SeaState.cpp)
+add_library(ofreqWaves STATIC src/waves/Spectrum.cpp src/waves/SeaState.cpp src/waves/SpectrumReader.cpp
+  src/waves/spectra/Jonswap.cpp src/waves/spectra/PiersonMoskowitz.cpp src/waves/spectra/PmFamily.cpp
+  src/waves/spectra/Custom.cpp)
 target_link_libraries(ofreqWaves PUBLIC ofreqDictionary)
 
 add_library(ofreqAssembly STATIC

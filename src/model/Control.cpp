@@ -3,20 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dictionary/Lookup.hpp"
 #include "dictionary/ValueReader.hpp"
 
 namespace ofreq {
-
-std::string quantityName(Quantity q) {
-    switch (q.order) {
-        case 0: return "motion";
-        case 1: return "velocity";
-        case 2: return "acceleration";
-        default: return "derivative" + std::to_string(q.order);
-    }
-}
-
-int derivativeOrder(Quantity q) { return q.order; }
 
 namespace {
 
@@ -80,7 +70,7 @@ std::vector<double> readFrequencies(const dict::Entry& e) {
     return f;
 }
 
-std::vector<double> readDirections(const dict::Entry& e, std::vector<std::string>& warnings) {
+std::vector<double> readDirections(const dict::Entry& e, Log& log) {
     std::vector<double> v;
     dict::ValueReader r(e);
     r.open("the list of wave directions (degrees)");
@@ -98,9 +88,52 @@ std::vector<double> readDirections(const dict::Entry& e, std::vector<std::string
     const bool inRadianRange = std::all_of(v.begin(), v.end(), [&](double b) { return b >= 0 && b <= twoPi; });
     const bool whole = std::all_of(v.begin(), v.end(), [](double b) { return b == std::floor(b); });
     if (inRadianRange && !whole)
-        warnings.push_back(InputError::format(e.location(), "the directions all lie in [0, 2 pi] and are not all "
-                                                            "whole numbers: degrees expected; these look like radians"));
+        log.warning(InputError::format(e.location(),
+                                       "the directions all lie in [0, 2 pi] and are not all "
+                                       "whole numbers: degrees expected; these look like radians"));
     return v;
+}
+
+// outputs (...): the response quantities, in order; the other outputs switch c.extra on. Where each name was
+// read goes to c.outputsWhere.
+std::vector<Quantity> readOutputs(const dict::Entry& e, Control& c, Log& log) {
+    static const std::pair<const char*, bool OutputSwitches::*> switches[] = {
+        {"points", &OutputSwitches::points},
+        {"forces", &OutputSwitches::forces},
+        {"naturalFrequencies", &OutputSwitches::naturalFrequencies},
+        {"power", &OutputSwitches::power},
+        {"statistics", &OutputSwitches::statistics}};
+    std::vector<Quantity> quantities;
+    dict::ValueReader r(e);
+    r.open("the list of outputs");
+    std::vector<std::string> seen;
+    while (!r.closeIfNext()) {
+        const dict::Token& t = r.peek();
+        const std::string w(r.word("an output name"));
+        for (const std::string& o : seen)
+            if (o == w) r.fail(t, "found the output " + w + " twice, expected each once");
+        seen.push_back(w);
+        c.outputsWhere.emplace_back(w, SourceLocation{e.location().file, t.line, t.line, r.pathOf(t)});
+        const auto other =
+            std::find_if(std::begin(switches), std::end(switches), [&](const auto& o) { return w == o.first; });
+        if (other != std::end(switches)) {
+            c.extra.*other->second = true;
+            continue;
+        }
+        const std::optional<Quantity> q = Quantity::parse(w);
+        if (!q)
+            r.fail(t, "found the unknown output '" + w +
+                          "', expected motion, velocity, acceleration, derivative<N> "
+                          "(N = 3 to 99), points, forces, power, statistics or naturalFrequencies");
+        quantities.push_back(*q);
+    }
+    r.finish();
+    if (seen.empty()) throw InputError(e.location(), "found an empty list, expected at least one output");
+    if (quantities.empty()) {
+        quantities = {Quantity::motion};
+        log.note("controlDict: outputs names no response quantity, writing motion as well");
+    }
+    return quantities;
 }
 
 }  // namespace
@@ -111,7 +144,7 @@ SourceLocation Control::outputLocation(std::string_view name) const {
     return outputsWhere.empty() ? SourceLocation{"system/controlDict", 0, 0, "outputs"} : outputsWhere.front().second;
 }
 
-Control readControl(const dict::Dictionary& d, std::vector<std::string>& notes, std::vector<std::string>& warnings) {
+Control readControl(const dict::Dictionary& d, Log& log) {
     d.checkClass("dictionary");
     d.allowOnly({"application", "frequencies", "directions", "outputs", "writePrecision"});
     Control c;
@@ -126,67 +159,22 @@ Control readControl(const dict::Dictionary& d, std::vector<std::string>& notes, 
     else
         c.frequencies = readFrequencies(fe);
 
-    if (const dict::Entry* e = d.find("directions")) {
-        c.directionsAt = e->location();
-        if (isDatabaseWord(*e))
-            c.directionsFromDatabase = true;
-        else
-            c.directions = readDirections(*e, warnings);
-    } else {
-        c.directions = {0.0};
-        notes.push_back("controlDict: directions not given, using the default (0)");
-    }
+    c.directions = dict::lookupOrDefault(d, "directions", std::vector<double>{0.0}, log, [&](const dict::Entry& e) {
+        c.directionsAt = e.location();
+        c.directionsFromDatabase = isDatabaseWord(e);
+        return c.directionsFromDatabase ? std::vector<double>{} : readDirections(e, log);
+    });
 
-    if (const dict::Entry* e = d.find("outputs")) {
-        dict::ValueReader r(*e);
-        r.open("the list of outputs");
-        std::vector<std::string> seen;
-        while (!r.closeIfNext()) {
-            const dict::Token& t = r.peek();
-            const std::string w(r.word("an output name"));
-            for (const std::string& o : seen)
-                if (o == w) r.fail(t, "found the output " + w + " twice, expected each once");
-            seen.push_back(w);
-            c.outputsWhere.emplace_back(w, SourceLocation{e->location().file, t.line, t.line, r.pathOf(t)});
-            if (w == "points") { c.extra.points = true; continue; }
-            if (w == "forces") { c.extra.forces = true; continue; }
-            if (w == "naturalFrequencies") { c.extra.naturalFrequencies = true; continue; }
-            if (w == "power") { c.extra.power = true; continue; }
-            if (w == "statistics") { c.extra.statistics = true; continue; }
-            int order = -1;
-            if (w == "motion") order = 0;
-            else if (w == "velocity") order = 1;
-            else if (w == "acceleration") order = 2;
-            else if (w.size() > 10 && w.size() <= 12 && w.compare(0, 10, "derivative") == 0 && w[10] != '0') {
-                order = 0;
-                for (std::size_t k = 10; k < w.size(); ++k) order = (w[k] >= '0' && w[k] <= '9') ? order * 10 + (w[k] - '0') : -1000;
-                if (order < 3) order = -1;  // derivative1, derivative2 are spelled velocity, acceleration
-            }
-            if (order < 0)
-                r.fail(t, "found the unknown output '" + w + "', expected motion, velocity, acceleration, derivative<N> "
-                          "(N = 3 to 99), points, forces, power, statistics or naturalFrequencies");
-            c.outputs.push_back(Quantity{order});
-        }
-        r.finish();
-        if (seen.empty()) throw InputError(e->location(), "found an empty list, expected at least one output");
-        if (c.outputs.empty()) {
-            c.outputs = {Quantity::motion};
-            notes.push_back("controlDict: outputs names no response quantity, writing motion as well");
-        }
-    } else {
-        c.outputs = {Quantity::motion};
-        notes.push_back("controlDict: outputs not given, using the default (motion)");
-    }
+    c.outputs = dict::lookupOrDefault(d, "outputs", std::vector<Quantity>{Quantity::motion}, log,
+                                      [&](const dict::Entry& e) { return readOutputs(e, c, log); });
 
-    if (const dict::Entry* e = d.find("writePrecision")) {
-        const double p = dict::readNumber(*e);
+    c.writePrecision = dict::lookupOrDefault(d, "writePrecision", c.writePrecision, log, [](const dict::Entry& e) {
+        const double p = dict::readNumber(e);
         if (p != std::floor(p) || p < 1 || p > 17)
-            throw InputError(e->location(), "found " + std::string(e->tokens()[0].text) +
-                                                ", expected a whole number of significant digits from 1 to 17");
-        c.writePrecision = static_cast<int>(p);
-    } else {
-        notes.push_back("controlDict: writePrecision not given, using the default 10");
-    }
+            throw InputError(e.location(), "found " + std::string(e.tokens()[0].text) +
+                                               ", expected a whole number of significant digits from 1 to 17");
+        return static_cast<int>(p);
+    });
     return c;
 }
 

@@ -5,24 +5,11 @@
 #include <utility>
 #include <vector>
 
+#include "core/Log.hpp"
 #include "dictionary/Dictionary.hpp"
+#include "model/Quantity.hpp"
 
 namespace ofreq {
-
-// A response quantity: the n-th time derivative of the motion, (i omega)^n X. Named motion (0), velocity (1),
-// acceleration (2) and derivative<n> above.
-struct Quantity {
-    int order = 0;
-    static const Quantity motion, velocity, acceleration;
-    bool operator==(const Quantity& o) const { return order == o.order; }
-    bool operator!=(const Quantity& o) const { return order != o.order; }
-};
-inline constexpr const Quantity Quantity::motion{0};
-inline constexpr const Quantity Quantity::velocity{1};
-inline constexpr const Quantity Quantity::acceleration{2};
-
-std::string quantityName(Quantity q);
-int derivativeOrder(Quantity q);
 
 // The outputs of controlDict that are not response quantities.
 struct OutputSwitches {
@@ -52,8 +39,8 @@ struct Control {
     SourceLocation outputLocation(std::string_view name) const;
 };
 
-// Reads system/controlDict. `notes` receives one line for every default taken, `warnings` what looks wrong
+// Reads system/controlDict. `log` receives one note for every default taken and a warning for what looks wrong
 // but is allowed (directions that look like radians). A `database` grid is left to resolveDatabaseGrid.
-Control readControl(const dict::Dictionary& d, std::vector<std::string>& notes, std::vector<std::string>& warnings);
+Control readControl(const dict::Dictionary& d, Log& log);
 
 }  // namespace ofreq

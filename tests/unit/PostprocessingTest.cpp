@@ -134,12 +134,12 @@ struct DamperCase {
 
 TEST(PostPower, RelativeDamperAbsorbsHalfCOmegaSquaredTimesTheRelativeMotionSquared) {
     DamperCase c;
-    std::vector<std::string> notes;
-    const PowerSettings s = readPower(c.dir.path(), c.model, notes);
+    Log log;
+    const PowerSettings s = readPower(c.dir.path(), c.model, log);
     ASSERT_EQ(s.absorbers.size(), 1u);
     EXPECT_EQ(s.rho, 1025);  // the defaults, logged
     EXPECT_EQ(s.g, 9.81);
-    EXPECT_EQ(notes.size(), 2u);
+    EXPECT_EQ(log.notes().size(), 2u);
     const GlobalLayout layout = globalLayout(c.model);
     MatrixXc x(2, 2);  // two directions
     x << Complex(1, 2), Complex(0.5, 0), Complex(-1, 0.5), Complex(0.5, 0);

@@ -56,14 +56,14 @@ int run(const std::string& caseDir, unsigned threads) {
     for (const std::string& w : model.warnings) std::cout << "warning: " << w << '\n';
     PowerSettings power;
     if (model.control.extra.power) {
-        std::vector<std::string> notes;
+        Log notes;
         power = readPower(caseDir, model, notes);
-        for (const std::string& n : notes) std::cout << n << '\n';
+        notes.print(std::cout);
         std::cout << "read constant/power: " << power.absorbers.size() << " absorbers\n";
     }
     std::vector<SeaStateRun> seaStates;
     if (model.control.extra.statistics) {
-        std::vector<std::string> notes;
+        Log notes;
         const dict::Dictionary waves =
             parseOutputInput(caseDir, model.control, "constant/waves", "waves", "statistics");
         for (waves::SeaState& st : waves::readSeaStates(waves, notes)) {
@@ -74,7 +74,7 @@ int run(const std::string& caseDir, unsigned threads) {
                                                     model.control.frequencies);
             seaStates.push_back(std::move(run));
         }
-        for (const std::string& n : notes) std::cout << n << '\n';
+        notes.print(std::cout);
         for (const SeaStateRun& r : seaStates) {
             std::printf("sea state %s: %s; the run's frequencies hold %.4f of its m0\n", r.state.name.c_str(),
                         r.state.spectrum.describe().c_str(), r.coverage);
@@ -149,7 +149,7 @@ int run(const std::string& caseDir, unsigned threads) {
     std::vector<OutputTarget> targets = responseTargets(model, results, names);
     if (!points.empty()) {
         for (Quantity q : model.control.outputs) {
-            OutputTarget table{"postProcessing/points/" + quantityName(q), {}};
+            OutputTarget table{"postProcessing/points/" + q.name(), {}};
             for (std::size_t f = 0; f < names.size(); ++f)
                 targets[f].files.push_back({pointResponseFileName(q), [&, f, q] {
                                                 return pointResponseFile(model, results, points, f, q, names[f]);
@@ -179,7 +179,7 @@ int run(const std::string& caseDir, unsigned threads) {
         OutputTarget stats{"postProcessing/statistics/" + run.state.name, {}};
         OutputTarget spectra{"postProcessing/spectra/" + run.state.name, {}};
         for (Quantity q : model.control.outputs) {
-            stats.files.push_back({quantityName(q), [&, q] { return statisticsFile(model, results, run, q); }});
+            stats.files.push_back({q.name(), [&, q] { return statisticsFile(model, results, run, q); }});
             if (!points.empty())
                 stats.files.push_back({pointResponseFileName(q), [&, q] {
                                            return pointStatisticsFile(model, results, run, points, q);
