@@ -78,13 +78,23 @@ target_link_libraries(oFreq PRIVATE ofreqSolver ofreqWriters)
 add_executable(oFreqDiff src/apps/oFreqDiff/oFreqDiff.cpp src/apps/oFreqDiff/ResponseSet.cpp)
 target_link_libraries(oFreqDiff PRIVATE ofreqDictionary)
 
-# BEM importers: the shared writer of native hydroData/bodies/forces, and one utility per BEM code.
-add_library(ofreqImport STATIC src/importers/ImportedCase.cpp src/importers/TextFile.cpp)
+# BEM importers: the shared front end (importerMain: ImportRequest, options, the one write through the case
+# transaction), then one library and one thin application per BEM code, each declared by ofreq_importer in
+# src/importers/<code>/CMakeLists.txt.
+add_library(ofreqImport STATIC src/importers/ImportedCase.cpp src/importers/TextFile.cpp src/importers/ImporterMain.cpp)
 target_link_libraries(ofreqImport PUBLIC ofreqAssembly ofreqWriters)
-foreach(app wamitToOFreq capytaineToOFreq nemohToOFreq aqwaToOFreq)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/apps/${app}/CMakeLists.txt)
-    add_subdirectory(src/apps/${app})
-  endif()
+# ofreq_importer(<app> <library> <sources...>): the reader library (sources relative to the calling folder) and
+# the application src/apps/<app>/<app>.cpp over it, built beside oFreq in build/ (bin/tools/RunFunctions puts it
+# on PATH).
+function(ofreq_importer app library)
+  add_library(${library} STATIC ${ARGN})
+  target_link_libraries(${library} PUBLIC ofreqImport)
+  add_executable(${app} ${PROJECT_SOURCE_DIR}/src/apps/${app}/${app}.cpp)
+  target_link_libraries(${app} PRIVATE ${library})
+  set_target_properties(${app} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+endfunction()
+foreach(code wamit capytaine nemoh aqwa)
+  add_subdirectory(src/importers/${code})
 endforeach()
 
 # bench/parserBenchmark (Google Benchmark), where the library is installed.

@@ -315,6 +315,15 @@ std::vector<std::string> declareSymmetry(ImportedCase& c, HydroSymmetry symmetry
     return log;
 }
 
+void noteLines(Log& log, const std::vector<std::string>& lines) {
+    for (const std::string& line : lines) {
+        if (line.rfind("warning: ", 0) == 0)
+            log.warning(line.substr(9));
+        else
+            log.note(line);
+    }
+}
+
 namespace {
 
 // Throws when m has a non-finite entry; entry names the matrix ("frequency 3" or ""), the message its (row col).
@@ -390,9 +399,6 @@ std::vector<std::string> writeImportedCase(const fs::path& caseDir, const Import
         files.push_back({controlDictFile, {{"", [&header] { return starterControlDictText(header); }}}});
     const WriteLog say = log ? log : WriteLog([](const std::string& s) { std::cout << s << '\n'; });
     try {
-        std::error_code ec;
-        fs::create_directories(caseDir, ec);  // an import may start a new case
-        if (ec) throw std::runtime_error("cannot create the case folder " + caseDir.string() + ": " + ec.message());
         std::vector<std::string> paths;
         for (const OutputTarget& f : files) paths.push_back(f.path);
         checkInsideCase(caseDir, paths);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/CaseTransaction.hpp"
+#include "core/Log.hpp"
 #include "core/Types.hpp"
 #include "hydro/HydroDatabase.hpp"
 
@@ -35,6 +36,7 @@ struct ImportedCase {
     std::vector<HydroDatabase> databases;  // written to constant/hydroData/<name>
     std::vector<ImportedBody> bodies;      // written to constant/bodies when not empty
     std::vector<ImportedForce> forces;     // written to constant/forces when not empty
+    std::string header;                    // the comment line of what it writes: "Imported by ... from ..."
 };
 
 // A 6x6 rigid-body mass matrix about `referencePoint` (DOF order surge..yaw) split into mass, centre of mass and
@@ -79,13 +81,17 @@ HydroSymmetry parseSymmetryOption(const std::string& value);
 // what was declared, and the warning of symmetryWarning when the data contradict it.
 std::vector<std::string> declareSymmetry(ImportedCase& c, HydroSymmetry symmetry);
 
+// Lines of an importer's log as Log entries: a line "warning: ..." a warning, any other a note.
+void noteLines(Log& log, const std::vector<std::string>& lines);
+
 // The last guard before an import writes: every number of every database, body and force must be finite (an
 // importer checks its conversions where it knows the source file and line; this catches any it missed). Throws
 // InputError naming the file to be written, the keyword and the entry, e.g. constant/hydroData/body1/addedMass.
 void checkFiniteImport(const ImportedCase& c);
 
-// Writes everything into the case as one transaction (core/CaseTransaction.hpp: all or nothing, under the case's
-// lock, completing or removing what a dead writer left, which `log` reports; by default on standard output).
+// Writes everything into the existing case folder as one transaction (core/CaseTransaction.hpp: all or nothing,
+// under the case's lock, completing or removing what a dead writer left, which `log` reports; by default on
+// standard output), as oFreq writes its outputs. A missing case folder is importerMain's to create.
 // Returns the files written, relative to the case. system/controlDict is written (the starter) only when the case
 // has none: an importer never overwrites a controlDict. Calls checkFiniteImport first: nothing is written on inf.
 std::vector<std::string> writeImportedCase(const std::filesystem::path& caseDir, const ImportedCase& c,

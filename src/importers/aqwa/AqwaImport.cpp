@@ -2,13 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <numeric>
+
+#include "core/Errors.hpp"
+#include "core/Names.hpp"
 
 #include "importers/aqwa/AqwaConventions.hpp"
 #include "importers/aqwa/WaveNumber.hpp"
 #include "writers/NumberFormat.hpp"
 
 namespace ofreq::import::aqwa {
+namespace fs = std::filesystem;
 namespace {
 
 std::string num(double x) {
@@ -58,9 +63,9 @@ std::vector<std::size_t> directionOrder(const AqwaListing& l, const TextFile& f)
 
 }  // namespace
 
-AqwaImport importAqwa(const AqwaListing& l, const TextFile& f, const std::string& bodyName,
-                      const std::string& fileLabel) {
-    AqwaImport out;
+ImportedCase convertAqwaListing(const AqwaListing& l, const TextFile& f, const std::string& bodyName,
+                                const std::string& fileLabel, Log& log) {
+    ImportedCase out;
     const SourceLocation file{f.name(), 0, 0, ""};
     if (!(l.rho > 0)) throw InputError(file, "found DENSITY OF WATER " + num(l.rho) + ", expected a positive density");
     if (!(l.g > 0))
@@ -117,7 +122,7 @@ AqwaImport importAqwa(const AqwaListing& l, const TextFile& f, const std::string
                   "F = A exp(-i p) exp(-i k (xG cos(beta) + yG sin(beta))), k from omega^2 = g k tanh(k h)"),
         "headings " + quote("unchanged: the direction the waves travel, from +x towards +y, degrees"),
     };
-    out.imported.databases.push_back(std::move(db));
+    out.databases.push_back(std::move(db));
 
     ImportedBody b;
     b.name = bodyName;
@@ -127,25 +132,44 @@ AqwaImport importAqwa(const AqwaListing& l, const TextFile& f, const std::string
     b.referencePoint = cog;
     b.hydroBody = bodyName;
     b.comment = "AQWA-LINE " + fileLabel + ", structure 1: mass properties; motions solved at the CoG";
-    out.imported.bodies.push_back(std::move(b));
+    out.bodies.push_back(std::move(b));
 
-    out.log.push_back("environment: rho " + num(l.rho) + " kg/m^3, g " + num(l.g) + " m/s^2, water depth " +
+    log.note("environment: rho " + num(l.rho) + " kg/m^3, g " + num(l.g) + " m/s^2, water depth " +
                       num(l.waterDepth) + " m");
-    out.log.push_back("structure 1: mass " + num(l.mass) + " kg, CoG " + vec(cog) + " m, Ixx Iyy Izz " +
+    log.note("structure 1: mass " + num(l.mass) + " kg, CoG " + vec(cog) + " m, Ixx Iyy Izz " +
                       num(l.inertia(0, 0)) + " " + num(l.inertia(1, 1)) + " " + num(l.inertia(2, 2)) + " kg m^2");
-    out.log.push_back(std::to_string(nf) + " frequencies from " + num(out.imported.databases[0].frequencies.front()) +
-                      " to " + num(out.imported.databases[0].frequencies.back()) + " rad/s" +
+    log.note(std::to_string(nf) + " frequencies from " + num(out.databases[0].frequencies.front()) +
+                      " to " + num(out.databases[0].frequencies.back()) + " rad/s" +
                       (nf > 1 && l.frequencies[0] > l.frequencies[1] ? " (listed decreasing, sorted)" : ""));
     std::string dirs;
-    for (double d : out.imported.databases[0].directions) dirs += " " + num(d);
-    out.log.push_back(std::to_string(nd) + " directions (degrees):" + dirs);
-    out.log.push_back("read the stiffness matrix, " + std::to_string(nf) + " added mass and damping matrices and the " +
+    for (double d : out.databases[0].directions) dirs += " " + num(d);
+    log.note(std::to_string(nd) + " directions (degrees):" + dirs);
+    log.note("read the stiffness matrix, " + std::to_string(nf) + " added mass and damping matrices and the " +
                       "total (Froude-Krylov + diffraction) excitation, all with respect to the CoG");
-    out.log.push_back(
+    log.note(
         "converted the excitation from exp(-i omega t) (phase lags) to exp(+i omega t), and its phase "
         "reference from the CoG to the global origin (finite depth " +
         num(l.waterDepth) + " m)");
     return out;
+}
+
+ImportedCase importAqwa(const ImportRequest& r, const AqwaOptions&, Log& log) {
+    const bool named = !r.bodies.empty();
+    const std::string body = named ? r.bodies.front() : fs::path(r.input).stem().string();
+    if (r.bodies.size() > 1)
+        throw InputError({"", 0, 0, r.bodiesOption}, "found " + std::to_string(r.bodies.size()) +
+                                                         " names, expected one: a listing holds one structure");
+    try {
+        // The one rule for names that become paths (core/Names); the body's is also a keyword of constant/bodies.
+        checkKeywordPathName(body, {"", 0, 0, named ? r.bodiesOption : ""}, "body");
+    } catch (const InputError& e) {
+        throw InputError(e.where(), e.message() + (named ? "" : " (the listing's file name: give -body NAME)"));
+    }
+    log.note("reading " + r.input);
+    const TextFile f(r.input, r.input);
+    ImportedCase c = convertAqwaListing(readAqwaListing(f), f, body, fs::path(r.input).filename().string(), log);
+    c.header = "Imported by aqwaToOFreq from " + r.input;
+    return c;
 }
 
 }  // namespace ofreq::import::aqwa

@@ -110,9 +110,9 @@ bool samePoint(const Vector3& a, const Vector3& b) {
 
 }  // namespace
 
-ImportResult convertCapytaineDataset(const CapytaineDataset& ds, const ImportOptions& o) {
-    ImportResult result;
-    std::vector<std::string>& log = result.log;
+ImportedCase convertCapytaineDataset(const CapytaineDataset& ds, const ImportOptions& o, Log& notes) {
+    ImportedCase result;
+    std::vector<std::string> log;
     const BodyLayout layout = splitDofNames(ds.dofNames, {ds.file, 0, 0, "influenced_dof"});
     const std::vector<std::string> names = caseNames(layout, o, ds.file);
     const std::size_t nb = layout.bodies.size();
@@ -120,10 +120,13 @@ ImportResult convertCapytaineDataset(const CapytaineDataset& ds, const ImportOpt
     // Reference points: the dataset's rotation_center, or -referencePoint; both must agree where both are given.
     std::vector<Vector3> reference(nb);
     std::vector<std::string> referenceFrom(nb);
-    for (const auto& [who, p] : o.referencePoints) {
+    for (std::size_t k = 0; k < o.referencePoints.size(); ++k) {
+        const auto& [who, p] = o.referencePoints[k];
         bool matched = false;
         for (std::size_t b = 0; b < nb; ++b) {
-            const bool match = who.empty() ? nb == 1 : (who == layout.bodies[b].name || who == names[b]);
+            // An unnamed list '((x y z) ...)' gives the bodies in the dataset's order, one point each.
+            const bool match = who.empty() ? o.referencePoints.size() == nb && b == k
+                                           : (who == layout.bodies[b].name || who == names[b]);
             if (!match) continue;
             if (!referenceFrom[b].empty())
                 throw InputError({"", 0, 0, "-referencePoint"},
@@ -137,8 +140,10 @@ ImportResult convertCapytaineDataset(const CapytaineDataset& ds, const ImportOpt
             for (std::size_t b = 0; b < nb; ++b) known += (b ? " " : "") + names[b];
             throw InputError({"", 0, 0, "-referencePoint"},
                              who.empty()
-                                 ? "found a point without a body name for a dataset with " + std::to_string(nb) +
-                                       " bodies, expected -referencePoint 'NAME (x y z)' for each of (" + known + ")"
+                                 ? "found " + std::to_string(o.referencePoints.size()) +
+                                       " points without a body name for a dataset with " + std::to_string(nb) +
+                                       " bodies, expected -referencePoint 'NAME (x y z)' for each of (" + known +
+                                       "), or one list of " + std::to_string(nb) + " points"
                                  : "found the body " + who + ", expected one of (" + known + ")");
         }
     }
@@ -273,7 +278,7 @@ ImportResult convertCapytaineDataset(const CapytaineDataset& ds, const ImportOpt
             dofList(me.dofs) + ", referencePoint " + point(reference[b]) + " from " + referenceFrom[b] +
             (nb > 1 ? ", cross-body blocks with " + std::to_string(nb - 1) + " other bod" + (nb > 2 ? "ies" : "y")
                     : std::string()));
-        result.imported.databases.push_back(std::move(db));
+        result.databases.push_back(std::move(db));
     }
 
     // Mass properties: each body's block of inertia_matrix on its DOFs, about its reference point.
@@ -348,10 +353,31 @@ ImportResult convertCapytaineDataset(const CapytaineDataset& ds, const ImportOpt
                                   point(body.centreOfMass) + " differs from the dataset's center_of_mass " + point(c) +
                                   "; constant/bodies uses inertia_matrix's");
             }
-            result.imported.bodies.push_back(std::move(body));
+            result.bodies.push_back(std::move(body));
         }
     }
+    noteLines(notes, log);
     return result;
+}
+
+ImportedCase importCapytaine(const ImportRequest& r, const CapytaineOptions& options, Log& log) {
+    ImportOptions o;
+    if (r.bodiesOption == "-body")
+        o.body = r.bodies.front();
+    else
+        o.bodies = r.bodies;
+    for (const ReferencePoint& p : r.referencePoints) o.referencePoints.emplace_back(p.body, p.point);
+    o.hydroOnly = options.hydroOnly;
+    o.defaultName = std::filesystem::path(r.input).stem().string();
+    const CapytaineDataset ds = readCapytaineDataset(r.input, r.input);
+    ImportedCase c = convertCapytaineDataset(ds, o, log);
+    std::string read, ignored;
+    for (const std::string& v : ds.read) read += (read.empty() ? "" : " ") + v;
+    for (const std::string& v : ds.ignored) ignored += (ignored.empty() ? "" : " ") + v;
+    log.note("variables read: " + read);
+    log.note("variables not used: " + (ignored.empty() ? std::string("none") : ignored));
+    c.header = "Written by capytaineToOFreq from " + r.input;
+    return c;
 }
 
 }  // namespace ofreq::import::capytaine

@@ -181,9 +181,15 @@ void requireNoCoupling(const SquareMatrix& m, const MatrixLayout& layout, const 
 
 }  // namespace
 
-NemohImport importNemoh(const fs::path& dir, const std::string& dirLabel, const NemohOptions& options) {
-    NemohImport out;
-    std::vector<std::string>& log = out.log;
+ImportedCase importNemoh(const ImportRequest& r, const NemohOptions&, Log& log) {
+    ImportedCase out;
+    const fs::path dir = r.input;
+    const std::string& dirLabel = r.input;
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec))
+        throw InputError({}, "found no directory " + quoteInput(r.input) +
+                                 ", expected a NEMOH run directory holding Nemoh.cal");
+    log.note("reading " + r.input);
     RunFiles run{dir, dirLabel, "results"};
     if (!run.exists("results/RadiationCoefficients.tec") && run.exists("Results/RadiationCoefficients.tec"))
         run.resultsName = "Results";
@@ -193,7 +199,7 @@ NemohImport importNemoh(const fs::path& dir, const std::string& dirLabel, const 
     const NemohCal cal = readNemohCal(calFile);
     const std::size_t nb = cal.bodies.size();
 
-    std::vector<std::string> names = options.bodyNames;
+    std::vector<std::string> names = r.bodies;
     if (!names.empty() && names.size() != nb)
         throw InputError({calFile.name(), 0, 0, ""}, "found " + std::to_string(names.size()) +
                                                          " names in -bodies, expected " + std::to_string(nb) +
@@ -216,8 +222,9 @@ NemohImport importNemoh(const fs::path& dir, const std::string& dirLabel, const 
                                  "found the body name '" + n + "' twice, expected distinct names");
         }
     }
-    if (!options.referencePoints.empty() && options.referencePoints.size() != nb)
-        throw InputError({calFile.name(), 0, 0, ""}, "found " + std::to_string(options.referencePoints.size()) +
+    const std::vector<Vector3> givenPoints = referencePointsByBody(r.referencePoints, names);
+    if (!givenPoints.empty() && givenPoints.size() != nb)
+        throw InputError({calFile.name(), 0, 0, ""}, "found " + std::to_string(givenPoints.size()) +
                                                          " points in -referencePoint, expected " + std::to_string(nb) +
                                                          " (one per body of Nemoh.cal)");
     std::vector<Vector3> refs(nb, Vector3::Zero());
@@ -227,24 +234,24 @@ NemohImport importNemoh(const fs::path& dir, const std::string& dirLabel, const 
         if (body.rotationCentre) {
             refs[b] = *body.rotationCentre;
             refFrom[b] = "Nemoh.cal (the point of its rotational modes)";
-            if (!options.referencePoints.empty() &&
-                (options.referencePoints[b] - refs[b]).norm() > 1e-9 * std::max(1.0, refs[b].norm()))
+            if (!givenPoints.empty() &&
+                (givenPoints[b] - refs[b]).norm() > 1e-9 * std::max(1.0, refs[b].norm()))
                 throw InputError({calFile.name(), body.line, body.line, ""},
-                                 "found the -referencePoint point " + vec(options.referencePoints[b]) + " for " +
+                                 "found the -referencePoint point " + vec(givenPoints[b]) + " for " +
                                      names[b] + ", expected Nemoh.cal's rotation centre " + vec(refs[b]) +
                                      ": NEMOH computed the coefficients about it");
-        } else if (!options.referencePoints.empty()) {
-            refs[b] = options.referencePoints[b];
+        } else if (!givenPoints.empty()) {
+            refs[b] = givenPoints[b];
             refFrom[b] = "-referencePoint (no rotational DOF in Nemoh.cal)";
         } else {
             refFrom[b] = "the origin (no rotational DOF in Nemoh.cal, no -referencePoint)";
         }
     }
-    log.push_back("Nemoh.cal: rho " + num(cal.rho) + " kg/m^3, g " + num(cal.g) + " m/s^2, depth " +
+    log.note("Nemoh.cal: rho " + num(cal.rho) + " kg/m^3, g " + num(cal.g) + " m/s^2, depth " +
                   (cal.depth > 0 ? num(cal.depth) + " m" : std::string("infinite")) + ", wave measurement point (" +
                   num(cal.xEff) + " " + num(cal.yEff) + ")");
     for (std::size_t b = 0; b < nb; ++b)
-        log.push_back("body " + std::to_string(b + 1) + " '" + names[b] + "' (mesh " + cal.bodies[b].meshFile +
+        log.note("body " + std::to_string(b + 1) + " '" + names[b] + "' (mesh " + cal.bodies[b].meshFile +
                       "): dofs " + dofList(cal.bodies[b].dofs) + ", reference point " + vec(refs[b]) + " from " +
                       refFrom[b]);
 
@@ -325,13 +332,13 @@ NemohImport importNemoh(const fs::path& dir, const std::string& dirLabel, const 
         if (calDirs[dorder[k]] == calDirs[dorder[k - 1]])
             calFile.fail(static_cast<std::size_t>(cal.directionsLine - 1),
                          "found the direction " + num(calDirs[dorder[k]]) + " twice, expected distinct directions");
-    log.push_back(std::to_string(nf) + " frequencies (column \"" + rad.variableText + "\") from " +
+    log.note(std::to_string(nf) + " frequencies (column \"" + rad.variableText + "\") from " +
                   num(omega[fo.front()]) + " to " + num(omega[fo.back()]) + " rad/s" +
                   (fo.front() != 0 ? " (listed in decreasing omega, sorted)" : ""));
     {
         std::string s;
         for (std::size_t d : dorder) s += " " + num(calDirs[d]);
-        log.push_back(std::to_string(calDirs.size()) + " directions (degrees):" + s);
+        log.note(std::to_string(calDirs.size()) + " directions (degrees):" + s);
     }
 
     // --- Mechanics
@@ -420,13 +427,13 @@ NemohImport importNemoh(const fs::path& dir, const std::string& dirLabel, const 
             "frequencyColumn " + quote(rad.variableText),
             "headings " + quote("unchanged: the direction the waves travel, from +x towards +y, degrees"),
         };
-        out.imported.databases.push_back(std::move(db));
+        out.databases.push_back(std::move(db));
     }
-    log.push_back("read the added mass and damping (" + radName + "), the excitation (" + excName +
+    log.note("read the added mass and damping (" + radName + "), the excitation (" + excName +
                   ") and the hydrostatic stiffness (Mechanics/Kh.dat, " +
                   (khLayout.sixPerBody() ? "6 per body" : "one per DOF") + ")" +
                   (nb > 1 ? ", with the cross-body blocks" : ""));
-    log.push_back(
+    log.note(
         "converted the excitation from exp(-i omega t) to exp(+i omega t) (F = |F| exp(-i angle))" +
         std::string(cal.xEff != 0 || cal.yEff != 0 ? ", and its phase reference from (XEFF, YEFF) to the origin" : ""));
 
@@ -476,13 +483,13 @@ NemohImport importNemoh(const fs::path& dir, const std::string& dirLabel, const 
             body.hydroBody = names[b];
             body.comment = "NEMOH " + dirLabel + ", body " + std::to_string(b + 1) +
                            ": Mechanics/Inertia.dat about the reference point " + vec(refs[b]);
-            log.push_back(names[b] + ": mass " + num(body.mass) + " kg, centre of mass " + vec(body.centreOfMass) +
+            log.note(names[b] + ": mass " + num(body.mass) + " kg, centre of mass " + vec(body.centreOfMass) +
                           " (Mechanics/Inertia.dat about " + vec(refs[b]) + ")");
             bodies.push_back(std::move(body));
         }
         fileList += " Mechanics/Inertia.dat";
     } else {
-        log.push_back("no Mechanics/Inertia.dat: constant/bodies not written");
+        log.note("no Mechanics/Inertia.dat: constant/bodies not written");
     }
     std::vector<ImportedForce> forces;
     std::vector<std::vector<std::string>> forcesOf(nb);
@@ -505,20 +512,21 @@ NemohImport importNemoh(const fs::path& dir, const std::string& dirLabel, const 
             force.comment = std::string("NEMOH ") + file + ", " + names[b] + "'s block (" + what + ", " +
                             (order == 0 ? "N/m, N, N m" : "N s/m, N s, N m s") + "), the body's DOF order";
             forcesOf[b].push_back(force.name);
-            log.push_back(std::string(file) + ": " + names[b] + " " + what + " -> reactive force " + force.name +
+            log.note(std::string(file) + ": " + names[b] + " " + what + " -> reactive force " + force.name +
                           " (order " + std::to_string(order) + ")");
             forces.push_back(std::move(force));
         }
     }
     for (std::size_t b = 0; b < bodies.size(); ++b) bodies[b].forces = forcesOf[b];
     if (bodies.empty() && !forces.empty())
-        log.push_back(
+        log.note(
             "constant/forces written without constant/bodies (no Inertia.dat): list the forces in your bodies");
-    for (HydroDatabase& db : out.imported.databases)
+    for (HydroDatabase& db : out.databases)
         for (std::string& line : db.metadata)
             if (line.rfind("files ", 0) == 0) line = "files " + quote(fileList);
-    out.imported.bodies = std::move(bodies);
-    out.imported.forces = std::move(forces);
+    out.bodies = std::move(bodies);
+    out.forces = std::move(forces);
+    out.header = "Imported by nemohToOFreq from " + r.input;
     return out;
 }
 

@@ -7,27 +7,19 @@
 //   NEMOH_DIR/results/RadiationCoefficients.tec, ExcitationForce.tec   (or Results/, as NEMOH v2 wrote)
 //   NEMOH_DIR/Mechanics/Kh.dat                                         required
 //   NEMOH_DIR/Mechanics/Inertia.dat, Km.dat, Badd.dat                  optional
-#include <filesystem>
-#include <string>
-#include <vector>
-
+#include "core/Log.hpp"
+#include "importers/ImportRequest.hpp"
 #include "importers/ImportedCase.hpp"
 
 namespace ofreq::import::nemoh {
 
-struct NemohOptions {
-    std::vector<std::string> bodyNames;    // empty: the mesh files' names (else body1, body2, ...)
-    std::vector<Vector3> referencePoints;  // empty, or one per body: for bodies without rotational DOFs (a body
-                                           // with rotations must give Nemoh.cal's rotation centre, if any)
-};
+// nemohToOFreq has no options of its own: the run directory is the request's input, -bodies names the bodies
+// (default: the mesh files' names, else body1, body2, ...), and -referencePoint gives the points of bodies
+// without rotational DOFs (a body with rotations must give Nemoh.cal's rotation centre, if any).
+struct NemohOptions {};
 
-struct NemohImport {
-    ImportedCase imported;
-    std::vector<std::string> log;  // what was read and converted, one line each
-};
-
-// Reads, checks everything against Nemoh.cal, and converts (NemohConventions). `dirLabel` is how files are
-// named in messages (NEMOH_DIR as the user gave it). Throws InputError naming the file and line.
-NemohImport importNemoh(const std::filesystem::path& dir, const std::string& dirLabel, const NemohOptions& options);
+// Reads, checks everything against Nemoh.cal, and converts (NemohConventions). Files are named in messages
+// from the run directory as the user gave it. Throws InputError naming the file and line.
+ImportedCase importNemoh(const ImportRequest& request, const NemohOptions& options, Log& log);
 
 }  // namespace ofreq::import::nemoh

@@ -5,7 +5,7 @@
 #include "core/Text.hpp"
 #include "importers/wamit/NumberText.hpp"
 
-namespace ofreq::wamit {
+namespace ofreq::import::wamit {
 
 namespace {
 
@@ -158,4 +158,4 @@ std::vector<HydroDatabase> splitIntoBodies(const RadiationData& radiation, const
     return out;
 }
 
-}  // namespace ofreq::wamit
+}  // namespace ofreq::import::wamit

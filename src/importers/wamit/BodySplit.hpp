@@ -12,7 +12,7 @@
 #include "importers/wamit/HydrostaticFile.hpp"
 #include "importers/wamit/RadiationFile.hpp"
 
-namespace ofreq::wamit {
+namespace ofreq::import::wamit {
 
 struct BodyLayout {
     std::vector<std::string> names;        // one per body
@@ -34,4 +34,4 @@ std::vector<HydroDatabase> splitIntoBodies(const RadiationData& radiation, const
                                            const Scales& scales, const BodyLayout& layout,
                                            const std::vector<std::string>& metadata);
 
-}  // namespace ofreq::wamit
+}  // namespace ofreq::import::wamit

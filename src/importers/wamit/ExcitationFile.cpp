@@ -6,7 +6,7 @@
 #include "importers/wamit/NumericFile.hpp"
 #include "importers/wamit/RadiationFile.hpp"
 
-namespace ofreq::wamit {
+namespace ofreq::import::wamit {
 
 ExcitationData readExcitationFile(const import::TextFile& f, const FrequencyColumn& column, int modes,
                                   const std::string& modesSource) {
@@ -106,4 +106,4 @@ ExcitationData readExcitationFile(const import::TextFile& f, const FrequencyColu
     return out;
 }
 
-}  // namespace ofreq::wamit
+}  // namespace ofreq::import::wamit

@@ -11,7 +11,7 @@
 #include "importers/TextFile.hpp"
 #include "importers/wamit/FrequencyColumn.hpp"
 
-namespace ofreq::wamit {
+namespace ofreq::import::wamit {
 
 struct ExcitationBlock {
     double column = 0;
@@ -32,4 +32,4 @@ struct ExcitationData {
 ExcitationData readExcitationFile(const import::TextFile& f, const FrequencyColumn& column, int modes,
                                   const std::string& modesSource);
 
-}  // namespace ofreq::wamit
+}  // namespace ofreq::import::wamit

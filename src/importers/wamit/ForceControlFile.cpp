@@ -5,7 +5,7 @@
 
 #include "core/Text.hpp"
 
-namespace ofreq::wamit {
+namespace ofreq::import::wamit {
 
 namespace {
 
@@ -148,4 +148,4 @@ ForceControl readForceControlFile(const import::TextFile& f, int bodies, const R
     return out;
 }
 
-}  // namespace ofreq::wamit
+}  // namespace ofreq::import::wamit

@@ -21,7 +21,7 @@
 #include "importers/TextFile.hpp"
 #include "importers/wamit/RunConfig.hpp"
 
-namespace ofreq::wamit {
+namespace ofreq::import::wamit {
 
 struct ForceControl {
     int form = 2;
@@ -44,4 +44,4 @@ struct ForceControl {
 // the layout decides (a one-number record after RHO/VCG and one more record is IMASS: form 2).
 ForceControl readForceControlFile(const import::TextFile& f, int bodies, const RunConfig& config);
 
-}  // namespace ofreq::wamit
+}  // namespace ofreq::import::wamit

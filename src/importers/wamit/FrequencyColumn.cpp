@@ -6,7 +6,7 @@
 #include "core/Errors.hpp"
 #include "core/Text.hpp"
 
-namespace ofreq::wamit {
+namespace ofreq::import::wamit {
 
 namespace {
 constexpr double pi = 3.141592653589793238462643383279502884;
@@ -69,4 +69,4 @@ FrequencyColumn frequencyColumn(const RunConfig& config) {
                                                    : "IPEROUT and IPERIO not set: WAMIT's default, IPEROUT=1");
 }
 
-}  // namespace ofreq::wamit
+}  // namespace ofreq::import::wamit

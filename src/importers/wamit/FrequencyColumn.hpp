@@ -10,7 +10,7 @@
 #include "importers/wamit/Nondimensional.hpp"
 #include "importers/wamit/RunConfig.hpp"
 
-namespace ofreq::wamit {
+namespace ofreq::import::wamit {
 
 class FrequencyColumn {
 public:
@@ -34,4 +34,4 @@ private:
 // which the numeric files do not carry: an InputError naming the setting.
 FrequencyColumn frequencyColumn(const RunConfig& config);
 
-}  // namespace ofreq::wamit
+}  // namespace ofreq::import::wamit

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numeric>
 
-namespace ofreq::wamit {
+namespace ofreq::import::wamit {
 
 namespace {
 std::string ordinal(std::size_t k) {
@@ -83,4 +83,4 @@ FrequencyGrid makeFrequencyGrid(const import::TextFile& radiationFile, const Rad
     return g;
 }
 
-}  // namespace ofreq::wamit
+}  // namespace ofreq::import::wamit

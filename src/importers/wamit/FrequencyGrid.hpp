@@ -9,7 +9,7 @@
 #include "importers/wamit/ExcitationFile.hpp"
 #include "importers/wamit/RadiationFile.hpp"
 
-namespace ofreq::wamit {
+namespace ofreq::import::wamit {
 
 struct FrequencyGrid {
     std::vector<double> omega;                 // rad/s, strictly increasing
@@ -31,4 +31,4 @@ FrequencyGrid makeFrequencyGrid(const import::TextFile& radiationFile, const Rad
                                 const import::TextFile& excitationFile, const ExcitationData& excitation,
                                 const FrequencyColumn& column, const Scales& scales);
 
-}  // namespace ofreq::wamit
+}  // namespace ofreq::import::wamit

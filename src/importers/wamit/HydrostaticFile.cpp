@@ -4,7 +4,7 @@
 
 #include "importers/wamit/NumericFile.hpp"
 
-namespace ofreq::wamit {
+namespace ofreq::import::wamit {
 
 HydrostaticData readHydrostaticFile(const import::TextFile& f, int modes, const std::string& modesSource) {
     const NumericFile nf = readNumericFile(f, {3}, "I J Cbar(I,J)");
@@ -33,4 +33,4 @@ HydrostaticData readHydrostaticFile(const import::TextFile& f, int modes, const 
     return out;
 }
 
-}  // namespace ofreq::wamit
+}  // namespace ofreq::import::wamit

@@ -10,7 +10,7 @@
 #include "core/Types.hpp"
 #include "importers/TextFile.hpp"
 
-namespace ofreq::wamit {
+namespace ofreq::import::wamit {
 
 struct HydrostaticData {
     int headerLines = 0;
@@ -20,4 +20,4 @@ struct HydrostaticData {
 
 HydrostaticData readHydrostaticFile(const import::TextFile& f, int modes, const std::string& modesSource);
 
-}  // namespace ofreq::wamit
+}  // namespace ofreq::import::wamit

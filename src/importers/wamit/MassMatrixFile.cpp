@@ -5,7 +5,7 @@
 
 #include "core/Text.hpp"
 
-namespace ofreq::wamit {
+namespace ofreq::import::wamit {
 
 namespace {
 
@@ -88,4 +88,4 @@ MassMatrixData readMassMatrixFile(const import::TextFile& f, int bodies) {
     return out;
 }
 
-}  // namespace ofreq::wamit
+}  // namespace ofreq::import::wamit

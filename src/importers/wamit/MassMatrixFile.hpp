@@ -9,7 +9,7 @@
 #include "core/Types.hpp"
 #include "importers/TextFile.hpp"
 
-namespace ofreq::wamit {
+namespace ofreq::import::wamit {
 
 struct MassMatrixData {
     double g = 0, ulen = 0;               // as printed in its header (0 when absent)
@@ -20,4 +20,4 @@ struct MassMatrixData {
 
 MassMatrixData readMassMatrixFile(const import::TextFile& f, int bodies);
 
-}  // namespace ofreq::wamit
+}  // namespace ofreq::import::wamit

@@ -6,7 +6,7 @@
 #include "assembly/MomentumMatrix.hpp"
 #include "writers/NumberFormat.hpp"
 
-namespace ofreq::wamit {
+namespace ofreq::import::wamit {
 
 namespace {
 
@@ -168,4 +168,4 @@ MassProperties massPropertiesFromForceControl(const import::TextFile& f, const F
     return out;
 }
 
-}  // namespace ofreq::wamit
+}  // namespace ofreq::import::wamit

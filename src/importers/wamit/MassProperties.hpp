@@ -19,7 +19,7 @@
 #include "importers/wamit/BodySplit.hpp"
 #include "importers/wamit/ForceControlFile.hpp"
 
-namespace ofreq::wamit {
+namespace ofreq::import::wamit {
 
 struct MassProperties {
     std::vector<import::ImportedBody> bodies;
@@ -35,4 +35,4 @@ MassProperties massPropertiesFromForceControl(const import::TextFile& f, const F
 // [[m I, -m S(r)], [m S(r), I_G - m S(r) S(r)]].
 Matrix6 rigidBodyMassMatrix(double mass, const Vector3& r, const Matrix3& inertiaAboutCentre);
 
-}  // namespace ofreq::wamit
+}  // namespace ofreq::import::wamit

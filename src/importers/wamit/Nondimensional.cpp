@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace ofreq::wamit {
+namespace ofreq::import::wamit {
 
 int bodyOfMode(int mode) {
     return (mode - 1) / 6;
@@ -43,4 +43,4 @@ double restoringFactor(const Scales& s, int i, int j) {
     return s.rho * s.g * std::pow(s.ulen, restoringExponent(i, j));
 }
 
-}  // namespace ofreq::wamit
+}  // namespace ofreq::import::wamit

@@ -11,7 +11,7 @@
 //   restoring    C_ij = Cbar_ij rho g L^k,         k = 2 + n(i, j)   (N/m, N, N m)
 #include "model/Dofs.hpp"
 
-namespace ofreq::wamit {
+namespace ofreq::import::wamit {
 
 struct Scales {
     double rho = 1025;   // kg/m^3
@@ -33,4 +33,4 @@ double dampingFactor(const Scales& s, int i, int j, double omega);
 double excitationFactor(const Scales& s, int i);
 double restoringFactor(const Scales& s, int i, int j);
 
-}  // namespace ofreq::wamit
+}  // namespace ofreq::import::wamit

@@ -2,7 +2,7 @@
 
 #include <charconv>
 
-namespace ofreq::wamit {
+namespace ofreq::import::wamit {
 
 std::string exactNumber(double x) {
     char buf[64];
@@ -11,4 +11,4 @@ std::string exactNumber(double x) {
     return s == "-0" ? "0" : s;
 }
 
-}  // namespace ofreq::wamit
+}  // namespace ofreq::import::wamit

@@ -3,8 +3,8 @@
 // 0.71999999999999997).
 #include <string>
 
-namespace ofreq::wamit {
+namespace ofreq::import::wamit {
 
 std::string exactNumber(double x);
 
-}  // namespace ofreq::wamit
+}  // namespace ofreq::import::wamit

@@ -7,7 +7,7 @@
 #include "core/Errors.hpp"
 #include "core/Text.hpp"
 
-namespace ofreq::wamit {
+namespace ofreq::import::wamit {
 
 namespace {
 
@@ -78,4 +78,4 @@ NumericFile readNumericFile(const import::TextFile& f, const std::vector<std::si
     return out;
 }
 
-}  // namespace ofreq::wamit
+}  // namespace ofreq::import::wamit

@@ -9,7 +9,7 @@
 
 #include "importers/TextFile.hpp"
 
-namespace ofreq::wamit {
+namespace ofreq::import::wamit {
 
 struct NumericRow {
     std::size_t line = 0;  // 0-based line index in the file (messages count from 1)
@@ -32,4 +32,4 @@ struct NumericFile {
 NumericFile readNumericFile(const import::TextFile& f, const std::vector<std::size_t>& fieldCounts,
                             const std::string& layout);
 
-}  // namespace ofreq::wamit
+}  // namespace ofreq::import::wamit

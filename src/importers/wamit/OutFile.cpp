@@ -6,7 +6,7 @@
 
 #include "core/Text.hpp"
 
-namespace ofreq::wamit {
+namespace ofreq::import::wamit {
 
 namespace {
 
@@ -95,4 +95,4 @@ OutFileData readOutFile(const import::TextFile& f) {
     return out;
 }
 
-}  // namespace ofreq::wamit
+}  // namespace ofreq::import::wamit

@@ -17,7 +17,7 @@
 #include "core/Types.hpp"
 #include "importers/TextFile.hpp"
 
-namespace ofreq::wamit {
+namespace ofreq::import::wamit {
 
 struct OutBody {
     Vector3 xbody = Vector3::Zero();  // XBODY YBODY ZBODY, m
@@ -42,4 +42,4 @@ struct OutFileData {
 // Throws InputError (file, line, found, expected); a header without the Gravity line is an error too.
 OutFileData readOutFile(const import::TextFile& f);
 
-}  // namespace ofreq::wamit
+}  // namespace ofreq::import::wamit

@@ -6,7 +6,7 @@
 #include "core/Text.hpp"
 #include "importers/wamit/NumericFile.hpp"
 
-namespace ofreq::wamit {
+namespace ofreq::import::wamit {
 
 std::string columnValueText(const FrequencyColumn& column, const std::string& text) {
     std::string s = std::string(column.name()) + " " + text;
@@ -153,4 +153,4 @@ RadiationData readRadiationFile(const import::TextFile& f, const FrequencyColumn
     return out;
 }
 
-}  // namespace ofreq::wamit
+}  // namespace ofreq::import::wamit

@@ -12,7 +12,7 @@
 #include "importers/wamit/FrequencyColumn.hpp"
 #include "importers/wamit/NumericFile.hpp"
 
-namespace ofreq::wamit {
+namespace ofreq::import::wamit {
 
 struct RadiationBlock {
     double column = 0;                        // the first column, as written
@@ -50,4 +50,4 @@ void checkDenseStorage(const NumericFile& nf, const NumericRow& where, int modes
 void rejectNegativeColumn(const NumericFile& nf, const NumericRow& r, const FrequencyColumn& column,
                           const std::string& text);
 
-}  // namespace ofreq::wamit
+}  // namespace ofreq::import::wamit

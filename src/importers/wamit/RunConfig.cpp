@@ -8,7 +8,7 @@
 #include "core/Text.hpp"
 #include "importers/TextFile.hpp"
 
-namespace ofreq::wamit {
+namespace ofreq::import::wamit {
 namespace fs = std::filesystem;
 
 namespace {
@@ -93,4 +93,4 @@ RunConfig readRunConfig(const fs::path& prefix, const std::string& prefixDisplay
     return c;
 }
 
-}  // namespace ofreq::wamit
+}  // namespace ofreq::import::wamit

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace ofreq::wamit {
+namespace ofreq::import::wamit {
 
 struct RunConfig {
     struct Value {
@@ -31,4 +31,4 @@ RunConfig readRunConfig(const std::filesystem::path& prefix, const std::string& 
 // The KEY=value pairs of one file's text (exposed for tests).
 void parseRunConfig(const std::string& text, const std::string& displayName, RunConfig& into);
 
-}  // namespace ofreq::wamit
+}  // namespace ofreq::import::wamit

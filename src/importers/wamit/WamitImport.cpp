@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <sstream>
 #include <tuple>
 
 #include "importers/TextFile.hpp"
@@ -20,7 +21,7 @@
 #include "importers/wamit/RunConfig.hpp"
 #include "writers/NumberFormat.hpp"
 
-namespace ofreq::wamit {
+namespace ofreq::import::wamit {
 namespace fs = std::filesystem;
 
 namespace {
@@ -49,9 +50,9 @@ bool present(const std::string& path) {
 }
 
 // A file the import needs: a missing one is reported in the "found ..., expected ..." form.
-std::unique_ptr<import::TextFile> required(const std::string& path, const std::string& what) {
+std::unique_ptr<TextFile> required(const std::string& path, const std::string& what) {
     if (!present(path)) throw InputError({path, 0, 0, ""}, "found no file " + path + ", expected " + what);
-    return std::make_unique<import::TextFile>(path, path);
+    return std::make_unique<TextFile>(path, path);
 }
 
 // Whether an option's value and the one the run printed (to its few digits) disagree.
@@ -83,17 +84,37 @@ void massFromOutFile(ForceControl& frc, const OutFileData& out, const Scales& s,
     frc.cgLine = frc.rhoLine;
 }
 
+// The lines written to `text` as Log entries, when it goes out of scope (also on an error: the log then says what
+// was read before it).
+class LogLines {
+public:
+    explicit LogLines(Log& log) : log_(log) {}
+    LogLines(const LogLines&) = delete;
+    LogLines& operator=(const LogLines&) = delete;
+    ~LogLines() {
+        std::istringstream lines(text.str());
+        for (std::string line; std::getline(lines, line);) {
+            if (line.rfind("warning: ", 0) == 0)
+                log_.warning(line.substr(9));
+            else
+                log_.note(line);
+        }
+    }
+    std::ostringstream text;
+
+private:
+    Log& log_;
+};
+
 }  // namespace
 
-ImportResult importWamit(const Options& o, std::ostream& log) {
-    ImportResult result;
-    const std::string p = o.prefix;
-    const auto warn = [&](const std::string& w) {
-        result.warnings.push_back(w);
-        log << "warning: " << w << '\n';
-    };
+ImportedCase importWamit(const ImportRequest& r, const WamitOptions& o, Log& notes) {
+    ImportedCase result;
+    LogLines lines(notes);
+    std::ostringstream& log = lines.text;
+    const std::string p = r.input;
+    const auto warn = [&](const std::string& w) { log << "warning: " << w << '\n'; };
 
-    for (const std::string& note : o.notes) log << "note: " << note << '\n';
     const RunConfig config = readRunConfig(fs::path(p), p);
     for (const std::string& f : config.files) log << "read " << f << '\n';
     const FrequencyColumn column = frequencyColumn(config);
@@ -102,8 +123,8 @@ ImportResult importWamit(const Options& o, std::ostream& log) {
 
     // Non-dimensional data first: the mode count (bodies) comes from PREFIX.1.
     const auto file1 = required(p + ".1", "WAMIT's added mass and damping output (PREFIX.1)");
-    const import::TextFile& f1 = *file1;
-    const int expectedModes = 6 * static_cast<int>(o.bodies.size());
+    const TextFile& f1 = *file1;
+    const int expectedModes = 6 * static_cast<int>(r.bodies.size());
     const RadiationData radiation = readRadiationFile(f1, column, expectedModes);
     const int n = radiation.modes, nb = n / 6;
     const std::string modesSource = "the " + std::to_string(n) + " modes of " + f1.name();
@@ -115,7 +136,7 @@ ImportResult importWamit(const Options& o, std::ostream& log) {
         throw InputError({p + ".3", 0, 0, ""}, "found neither " + p + ".3 nor " + p + ".2, expected WAMIT's "
                                                "excitation output (diffraction PREFIX.3 or Haskind PREFIX.2)");
     const auto file3 = required(p + (have3 ? ".3" : ".2"), "WAMIT's excitation output");
-    const import::TextFile& f3 = *file3;
+    const TextFile& f3 = *file3;
     const ExcitationData excitation = readExcitationFile(f3, column, n, modesSource);
     log << "read " << f3.name() << ": " << headerText(excitation.headerLines) << ", "
         << plural(excitation.blocks.size(), column.name(), (std::string(column.name()) + "s").c_str()) << ", "
@@ -125,13 +146,13 @@ ImportResult importWamit(const Options& o, std::ostream& log) {
         log << "  skipped " << excitation.skippedLimitRows << " rows with " << column.name() << " <= 0\n";
 
     const auto fileh = required(p + ".hst", "WAMIT's hydrostatic restoring output (PREFIX.hst)");
-    const import::TextFile& fh = *fileh;
+    const TextFile& fh = *fileh;
     const HydrostaticData hydrostatics = readHydrostaticFile(fh, n, modesSource);
     log << "read " << fh.name() << ": " << headerText(hydrostatics.headerLines) << ", " << n * n
         << " restoring coefficients\n";
 
     // The run log: g, ULEN, depth, density, the bodies' origins and volumes.
-    std::unique_ptr<import::TextFile> fout;
+    std::unique_ptr<TextFile> fout;
     OutFileData out;
     {
         std::error_code ec;
@@ -159,14 +180,14 @@ ImportResult importWamit(const Options& o, std::ostream& log) {
 
     // The bodies.
     BodyLayout layout;
-    layout.names = o.bodies;
+    layout.names = r.bodies;
     if (layout.names.empty())
         for (int b = 0; b < nb; ++b) layout.names.push_back("body" + std::to_string(b + 1));
-    layout.referencePoints = o.referencePoints;
+    layout.referencePoints = referencePointsByBody(r.referencePoints, layout.names);
     if (!layout.referencePoints.empty() && static_cast<int>(layout.referencePoints.size()) != nb)
-        throw CommandLineError("-referencePoint: found " + std::to_string(layout.referencePoints.size()) +
-                               " points, expected one per body (NBODY " + std::to_string(nb) + " from " + f1.name() +
-                               ")");
+        throw InputError({"", 0, 0, "-referencePoint"},
+                         "found " + std::to_string(layout.referencePoints.size()) +
+                             " points, expected one per body (NBODY " + std::to_string(nb) + " from " + f1.name() + ")");
     if (fout && !out.bodies.empty()) {
         for (int b = 0; b < nb && !layout.referencePoints.empty(); ++b) {
             const Vector3& given = layout.referencePoints[static_cast<std::size_t>(b)];
@@ -190,7 +211,7 @@ ImportResult importWamit(const Options& o, std::ostream& log) {
 
     // The Force Control File, whose RHO is the run's density.
     ForceControl frc;
-    std::unique_ptr<import::TextFile> ffrc;
+    std::unique_ptr<TextFile> ffrc;
     if (!o.frc.empty()) {
         ffrc = required(o.frc, "the Force Control File of -frc");
         frc = readForceControlFile(*ffrc, nb, config);
@@ -203,7 +224,7 @@ ImportResult importWamit(const Options& o, std::ostream& log) {
                 << "gyration of " << plural(frc.vcg.size(), "body", "bodies") << ", no external matrices\n";
     }
     // Form 1: the mass (rho times the displaced volume) is in the .mmx file WAMIT wrote next to the .frc.
-    std::unique_ptr<import::TextFile> fmmx;
+    std::unique_ptr<TextFile> fmmx;
     MassMatrixData mmx;
     bool massFromOut = false;
     if (ffrc && frc.form == 1) {
@@ -227,8 +248,8 @@ ImportResult importWamit(const Options& o, std::ostream& log) {
 
     Scales s;
     std::string rhoFrom = "default";
-    if (o.rho) {
-        s.rho = *o.rho;
+    if (r.rho) {
+        s.rho = *r.rho;
         rhoFrom = "-rho";
         if (ffrc && frc.form == 2 && frc.rho != s.rho)
             warn("-rho " + num(s.rho) + " differs from RHO " + num(frc.rho) + " of " + ffrc->name() +
@@ -241,17 +262,17 @@ ImportResult importWamit(const Options& o, std::ostream& log) {
         rhoFrom = outLine(out.rhoLine);
     }
     if (fout && out.rho && contradicts(s.rho, *out.rho))
-        warn((o.rho ? "-rho " : "RHO " ) + num(s.rho) + (o.rho ? "" : " of " + ffrc->name()) +
+        warn((r.rho ? "-rho " : "RHO " ) + num(s.rho) + (r.rho ? "" : " of " + ffrc->name()) +
              " differs from the water density " + num(*out.rho) + " printed in " + outLine(out.rhoLine) +
              ", the run's");
-    std::string gFrom = o.g ? "-g" : "default: WAMIT's", ulenFrom = o.ulen ? "-ulen" : "default";
-    if (o.g) s.g = *o.g;
+    std::string gFrom = r.g ? "-g" : "default: WAMIT's", ulenFrom = o.ulen ? "-ulen" : "default";
+    if (r.g) s.g = *r.g;
     if (o.ulen) s.ulen = *o.ulen;
     if (fout) {
-        if (!o.g) s.g = out.g, gFrom = outLine(out.gLine);
+        if (!r.g) s.g = out.g, gFrom = outLine(out.gLine);
         if (!o.ulen) s.ulen = out.ulen, ulenFrom = outLine(out.gLine);
-        if (o.g && contradicts(*o.g, out.g))
-            warn("-g " + num(*o.g) + " differs from the gravity " + num(out.g) + " printed in " + outLine(out.gLine) +
+        if (r.g && contradicts(*r.g, out.g))
+            warn("-g " + num(*r.g) + " differs from the gravity " + num(out.g) + " printed in " + outLine(out.gLine) +
                  ", the run's");
         if (o.ulen && contradicts(*o.ulen, out.ulen))
             warn("-ulen " + num(*o.ulen) + " differs from the length scale " + num(out.ulen) + " printed in " +
@@ -321,16 +342,16 @@ ImportResult importWamit(const Options& o, std::ostream& log) {
     if (fout) metadata.push_back("waterDepth " + (out.depth ? exactNumber(*out.depth) : std::string("infinite")));
     if (!skipped.empty()) metadata.push_back("skipped " + quoted(skipped));
     checkFiniteInSI(f1, radiation, f3, excitation, fh, hydrostatics, grid, s, layout);
-    result.imported.databases = splitIntoBodies(radiation, excitation, hydrostatics, grid, s, layout, metadata);
+    result.databases = splitIntoBodies(radiation, excitation, hydrostatics, grid, s, layout, metadata);
     for (int b = 0; b < nb; ++b) {
-        const HydroDatabase& db = result.imported.databases[static_cast<std::size_t>(b)];
-        const Vector3& r = db.referencePoint;
+        const HydroDatabase& db = result.databases[static_cast<std::size_t>(b)];
+        const Vector3& at = db.referencePoint;
         std::string cross;
         for (const HydroCrossBlock& c : db.crossBody)
             cross += (cross.empty() ? "" : ", ") + c.otherName + (c.stiffness.size() ? " (with stiffness)" : "");
         log << "body " << db.name << ": WAMIT modes " << 6 * b + 1 << "-" << 6 * b + 6 << ", referencePoint ("
-            << num(r.x()) << " " << num(r.y()) << " " << num(r.z()) << ")"
-            << (!o.referencePoints.empty() ? "" : fout && !out.bodies.empty() ? " (XBODY of the .out)" : " (default)")
+            << num(at.x()) << " " << num(at.y()) << " " << num(at.z()) << ")"
+            << (!r.referencePoints.empty() ? "" : fout && !out.bodies.empty() ? " (XBODY of the .out)" : " (default)")
             << ", cross-body terms: " << (cross.empty() ? "none" : cross) << '\n';
         if (nb > 1 && static_cast<int>(db.crossBody.size()) < nb - 1)
             log << "  (all-zero cross-body blocks are left out)\n";
@@ -376,11 +397,11 @@ ImportResult importWamit(const Options& o, std::ostream& log) {
                     return f.empty() ? std::string("no forces") : "forces (" + f + ")";
                 }()
                 << "\n";
-        result.imported.bodies = std::move(mp.bodies);
-        result.imported.forces = std::move(mp.forces);
+        result.bodies = std::move(mp.bodies);
+        result.forces = std::move(mp.forces);
     }
     result.header = "Written by wamitToOFreq from " + (ffrc ? ffrc->name() : f1.name()) + " (WAMIT)";
     return result;
 }
 
-}  // namespace ofreq::wamit
+}  // namespace ofreq::import::wamit

@@ -6,6 +6,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string path = ofreq::fuzz::inputFile(data, size, ".3");
     return ofreq::fuzz::expectOnlyInputErrors([&] {
         const ofreq::import::TextFile f(path, "fuzz.3");
-        ofreq::wamit::readExcitationFile(f, ofreq::wamit::FrequencyColumn(1, "fuzz"), 6, "6 modes");
+        ofreq::import::wamit::readExcitationFile(f, ofreq::import::wamit::FrequencyColumn(1, "fuzz"), 6, "6 modes");
     });
 }

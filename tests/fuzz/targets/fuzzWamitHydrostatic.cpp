@@ -6,6 +6,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string path = ofreq::fuzz::inputFile(data, size, ".hst");
     return ofreq::fuzz::expectOnlyInputErrors([&] {
         const ofreq::import::TextFile f(path, "fuzz.hst");
-        ofreq::wamit::readHydrostaticFile(f, 6, "6 modes");
+        ofreq::import::wamit::readHydrostaticFile(f, 6, "6 modes");
     });
 }

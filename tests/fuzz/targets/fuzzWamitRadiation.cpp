@@ -6,6 +6,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string path = ofreq::fuzz::inputFile(data, size, ".1");
     return ofreq::fuzz::expectOnlyInputErrors([&] {
         const ofreq::import::TextFile f(path, "fuzz.1");
-        ofreq::wamit::readRadiationFile(f, ofreq::wamit::FrequencyColumn(1, "fuzz"), 0);
+        ofreq::import::wamit::readRadiationFile(f, ofreq::import::wamit::FrequencyColumn(1, "fuzz"), 0);
     });
 }

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "core/Errors.hpp"
+#include "../common/ImportTestSupport.hpp"
 #include "importers/aqwa/AqwaConventions.hpp"
 #include "importers/aqwa/AqwaImport.hpp"
 #include "importers/aqwa/AqwaListing.hpp"
@@ -25,6 +26,18 @@ namespace fs = std::filesystem;
     } while (0)
 
 namespace {
+
+using importtest::Imported;
+using importtest::lines;
+
+Imported importAqwa(const AqwaListing& l, const TextFile& f, const std::string& body, const std::string& label) {
+    Log log;
+    Imported out;
+    out.imported = convertAqwaListing(l, f, body, label, log);
+    out.log = lines(log);
+    return out;
+}
+
 
 const fs::path listingPath = fs::path(AQWA_TEST_DATA) / "ANALYSIS.LIS";
 constexpr double pi = 3.14159265358979323846;
@@ -147,7 +160,7 @@ TEST(AqwaListing, ReadsTheBoxListing) {
 
 TEST(AqwaImport, BuildsTheDatabaseAndBodyAboutTheCoG) {
     const TextFile f(listingPath, "ANALYSIS.LIS");
-    const AqwaImport imp = importAqwa(box(), f, "box", "ANALYSIS.LIS");
+    const Imported imp = importAqwa(box(), f, "box", "ANALYSIS.LIS");
     ASSERT_EQ(imp.imported.databases.size(), 1u);
     const HydroDatabase& db = imp.imported.databases[0];
     EXPECT_EQ(db.referencePoint, Vector3(0, 2, -1));
@@ -187,7 +200,7 @@ TEST(AqwaImport, SortsADecreasingGridAndRejectsANonMonotonicOne) {
     std::reverse(l.damping.begin(), l.damping.end());
     for (auto& d : l.excitationAmplitude) std::reverse(d.begin(), d.end());
     for (auto& d : l.excitationPhase) std::reverse(d.begin(), d.end());
-    const AqwaImport imp = importAqwa(l, f, "box", "ANALYSIS.LIS");
+    const Imported imp = importAqwa(l, f, "box", "ANALYSIS.LIS");
     EXPECT_EQ(imp.imported.databases[0].frequencies, (std::vector<double>{0.1, 0.4, 0.7, 1.0}));
     EXPECT_EQ(imp.imported.databases[0].addedMass[0](0, 0), 7.7952e3);  // omega 0.1's again
     std::swap(l.frequencies[1], l.frequencies[2]);                      // 1.0 0.4 0.7 0.1

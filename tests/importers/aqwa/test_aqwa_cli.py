@@ -167,8 +167,9 @@ def main():
                          r"folder; " + why + "$", extra=("-body", name))
         check("-body with an absolute path wrote nothing there", not os.path.exists(victim))
         p = run([imp, "-case", os.path.join(tmp, "nocase"), args.lis])
-        check("a missing case directory", p.returncode == 1 and "found no case directory" in p.stderr
-              and not os.path.exists(os.path.join(tmp, "nocase")))
+        # A missing -case folder is created (docs/importers/README.md, test_case_rule.py).
+        check("a missing case directory is created", p.returncode == 0
+              and os.path.isfile(os.path.join(tmp, "nocase", "constant", "bodies")), p.stderr)
         p = run([imp, "-case", case])
         check("no listing", p.returncode == 1 and "found no listing, expected FILE.LIS" in p.stderr)
 

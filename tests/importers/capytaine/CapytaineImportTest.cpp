@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "SyntheticDataset.hpp"
+#include "../common/ImportTestSupport.hpp"
 #include "importers/capytaine/BodyLayout.hpp"
 #include "importers/capytaine/CapytaineDataset.hpp"
 #include "importers/capytaine/CapytaineImport.hpp"
@@ -24,12 +25,25 @@
 #include "importers/capytaine/NetcdfFile.hpp"
 
 using namespace ofreq;
+using namespace ofreq::import;
 using namespace ofreq::import::capytaine;
 namespace fs = std::filesystem;
 using capytaineTest::pi;
 using capytaineTest::Synthetic;
 
 namespace {
+
+using importtest::Imported;
+using importtest::lines;
+
+Imported convertDataset(const CapytaineDataset& ds, const ImportOptions& o) {
+    Log log;
+    Imported out;
+    out.imported = convertCapytaineDataset(ds, o, log);
+    out.log = lines(log);
+    return out;
+}
+
 
 // A folder for this run's files, removed when the test program ends.
 struct ScratchDir {
@@ -52,10 +66,10 @@ fs::path write(const Synthetic& s, const std::string& name) {
     return p;
 }
 
-ImportResult importFile(const fs::path& p, ImportOptions o = {}) {
+Imported importFile(const fs::path& p, ImportOptions o = {}) {
     const NetcdfFile f(p, p.filename().string());
     if (o.defaultName.empty()) o.defaultName = p.stem().string();
-    return convertCapytaineDataset(readCapytaineDataset(f), o);
+    return convertDataset(readCapytaineDataset(f), o);
 }
 
 std::string errorOf(const fs::path& p, ImportOptions o = {}) {
@@ -222,7 +236,7 @@ TEST(BodyLayout, BlocksTakeTheRightRowsAndColumns) {
 // ---- Whole files: what the database must hold -----------------------------------------------------------------
 
 TEST(CapytaineImport, SingleBodyWithEveryNumberChecked) {
-    const ImportResult r = importFile(write(Synthetic{}, "box.nc"));
+    const Imported r = importFile(write(Synthetic{}, "box.nc"));
     ASSERT_EQ(r.imported.databases.size(), 1u);
     const HydroDatabase& db = r.imported.databases[0];
     EXPECT_EQ(db.name, "box");  // the file's stem
@@ -266,7 +280,7 @@ TEST(CapytaineImport, NetCDF3CharacterStringsReadTheSame) {
 TEST(CapytaineImport, ExcitationIsDiffractionPlusFroudeKrylovWithoutExcitationForce) {
     Synthetic s;
     s.excitationForce = false;  // 0.25 and 0.75 of the formula
-    const ImportResult r = importFile(write(s, "box5.nc"));
+    const Imported r = importFile(write(s, "box5.nc"));
     expectDefaultDatabase(r.imported.databases[0]);
     bool said = false;
     for (const std::string& m : r.imported.databases[0].metadata)
@@ -278,7 +292,7 @@ TEST(CapytaineImport, FrequenciesAndDirectionsAreSortedWithTheirData) {
     Synthetic s;
     s.omega = {1.0, 0.5, 2.0};
     s.direction = {pi / 2, -pi / 4};
-    const ImportResult r = importFile(write(s, "box6.nc"));
+    const Imported r = importFile(write(s, "box6.nc"));
     const HydroDatabase& db = r.imported.databases[0];
     EXPECT_EQ(db.frequencies, (std::vector<double>{0.5, 1.0, 2.0}));
     EXPECT_EQ(db.directions, (std::vector<double>{-45.0, 90.0}));
@@ -300,7 +314,7 @@ TEST(CapytaineImport, PeriodIndexedDatasetGivesIncreasingOmega) {
 TEST(CapytaineImport, MissingHydrostaticsIsZeroWithAWarning) {
     Synthetic s;
     s.omit = {"hydrostatic_stiffness"};
-    const ImportResult r = importFile(write(s, "nohs.nc"));
+    const Imported r = importFile(write(s, "nohs.nc"));
     EXPECT_EQ(r.imported.databases[0].hydrostaticStiffness, MatrixX::Zero(3, 3));
     bool warned = false;
     for (const std::string& line : r.log)
@@ -314,7 +328,7 @@ TEST(CapytaineImport, MultiBodyCrossBlocksAndNames) {
     s.rotationCentres = {{"a", {1, 0, 0}}, {"b", {-1, 0, -2}}};
     ImportOptions o;
     o.bodies = {"float", "spar"};
-    const ImportResult r = importFile(write(s, "pair.nc"), o);
+    const Imported r = importFile(write(s, "pair.nc"), o);
     ASSERT_EQ(r.imported.databases.size(), 2u);
     const HydroDatabase& a = r.imported.databases[0];
     const HydroDatabase& b = r.imported.databases[1];
@@ -367,7 +381,7 @@ TEST(CapytaineImport, BodiesFromTheInertiaMatrixAboutTheReferencePoint) {
     Synthetic s;
     s.dofs = {"Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw"};
     s.inertia = m;
-    const ImportResult r = importFile(write(s, "rigid.nc"));
+    const Imported r = importFile(write(s, "rigid.nc"));
     ASSERT_EQ(r.imported.bodies.size(), 1u);
     const import::ImportedBody& b = r.imported.bodies[0];
     EXPECT_EQ(b.name, "rigid");
@@ -485,7 +499,7 @@ TEST(CapytaineImport, SubsetDatasetWritesTheBodyWithWhatItDetermines) {
     Synthetic s;  // Surge Heave Pitch, rotation_center (0 0 -0.5)
     // m = 2, r = (0.5, ?, -1), Iyy = 4 (as in MassMatrixSplit.SurgeHeavePitchDeterminesMassXzAndIyy).
     s.inertia = std::vector<double>{2, 0, -2, 0, 2, -1, -2, -1, 6.5};
-    const ImportResult r = importFile(write(s, "shp.nc"));
+    const Imported r = importFile(write(s, "shp.nc"));
     ASSERT_EQ(r.imported.bodies.size(), 1u);
     const import::ImportedBody& b = r.imported.bodies[0];
     EXPECT_EQ(b.mass, 2);
@@ -510,13 +524,13 @@ TEST(CapytaineImport, SubsetDatasetWritesTheBodyWithWhatItDetermines) {
     ds.centresOfMass = {{"", Vector3(0.5, 0.25, -1.5)}};
     ImportOptions o;
     o.defaultName = "shp";
-    const ImportResult c = convertCapytaineDataset(ds, o);
+    const Imported c = convertDataset(ds, o);
     EXPECT_EQ(c.imported.bodies[0].centreOfMass, Vector3(0.5, 0.25, -1.5));
     // Translations only: no inertia written at all.
     Synthetic t;
     t.dofs = {"Surge", "Heave"};
     t.inertia = std::vector<double>{3, 0, 0, 3};
-    const ImportResult u = importFile(write(t, "sh.nc"));
+    const Imported u = importFile(write(t, "sh.nc"));
     ASSERT_EQ(u.imported.bodies.size(), 1u);
     EXPECT_EQ(u.imported.bodies[0].mass, 3);
     EXPECT_EQ(import::bodiesText(u.imported.bodies, "test").find("    inertia "), std::string::npos);
@@ -528,7 +542,7 @@ TEST(CapytaineImport, RotationOnlyDatasetWritesNoBodies) {
     Synthetic s;
     s.dofs = {"Roll", "Pitch"};
     s.inertia = std::vector<double>{5, 0, 0, 6};
-    const ImportResult r = importFile(write(s, "rp.nc"));
+    const Imported r = importFile(write(s, "rp.nc"));
     EXPECT_TRUE(r.imported.bodies.empty());
     EXPECT_EQ(r.imported.databases.size(), 1u);
     const std::string line =
@@ -568,7 +582,7 @@ TEST(CapytaineImport, TranslationalBodiesNeedNoReferencePoint) {
     s.rotationCentres.clear();
     const fs::path p = write(s, "cylinders.nc");
     CapytaineDataset ds = readCapytaineDataset(NetcdfFile(p, "cylinders.nc"));
-    ImportResult r = convertCapytaineDataset(ds, {});
+    Imported r = convertDataset(ds, {});
     ASSERT_EQ(r.imported.databases.size(), 2u);
     EXPECT_EQ(r.imported.databases[0].referencePoint, Vector3::Zero());
     EXPECT_EQ(r.imported.databases[1].referencePoint, Vector3::Zero());
@@ -580,7 +594,7 @@ TEST(CapytaineImport, TranslationalBodiesNeedNoReferencePoint) {
                "referencePoint (0 0 0), the origin (translational DOFs only)"));
     // Capytaine 3.x stores each body's center_of_mass: that point is taken.
     ds.centresOfMass = {{"cyl1", Vector3(1, 0, -2)}, {"cyl2", Vector3(5, 0.5, -3)}};
-    r = convertCapytaineDataset(ds, {});
+    r = convertDataset(ds, {});
     EXPECT_EQ(r.imported.databases[0].referencePoint, Vector3(1, 0, -2));
     EXPECT_EQ(r.imported.databases[1].referencePoint, Vector3(5, 0.5, -3));
     EXPECT_TRUE(
@@ -599,7 +613,7 @@ TEST(CapytaineImport, InfiniteFrequencyIsSkipped) {
     // Capytaine solves no diffraction problem at omega = inf: a NaN there (the excitation's second value: f = 0,
     // d = 0, DOF 1) goes with the skipped frequency.
     s.nanIn = "excitation_force";
-    const ImportResult r = importFile(write(s, "inf.nc"));
+    const Imported r = importFile(write(s, "inf.nc"));
     const HydroDatabase& db = r.imported.databases[0];
     EXPECT_EQ(db.frequencies, (std::vector<double>{0.5, 1.0}));
     EXPECT_EQ(db.addedMass[0](1, 2), capytaineTest::addedMass(1, 1, 2));
@@ -621,7 +635,7 @@ TEST(CapytaineImport, RealRm3DatasetMatchesItsQuotedNumbers) {
     ImportOptions o;
     o.bodies = {"float", "spar"};
     o.referencePoints = {{"float", Vector3(0, 0, -0.72)}, {"rm3_spar", Vector3(0, 0, -21.29)}};
-    const ImportResult r = importFile(p, o);
+    const Imported r = importFile(p, o);
     ASSERT_EQ(r.imported.databases.size(), 2u);
     const HydroDatabase& fl = r.imported.databases[0];
     const HydroDatabase& sp = r.imported.databases[1];
@@ -961,7 +975,8 @@ TEST(CapytaineBadInput, BodyNameFromTheDofNamesIsCheckedAndQuoted) {
 TEST(CapytaineBadInput, CommandLine) {
     Synthetic s;
     expectCleanFailure("ok.nc", &s, "-referencePoint '(1 2)'",
-                       "-referencePoint: found '(1 2)', expected '[NAME] (x y z)' in m");
+                       "-referencePoint: found 2 numbers in '(1 2)', expected x y z per body: '((x y z) ...)', "
+                       "'(x y z)' or 'NAME (x y z)' (m)");
     expectCleanFailure("ok.nc", &s, "-bodies '(a b)'",
                        "-bodies: found -bodies for a single-body dataset (ok.nc), expected -body NAME");
     expectCleanFailure("ok.nc", &s, "-body 9lives",
@@ -975,13 +990,19 @@ TEST(CapytaineBadInput, CommandLine) {
                        "-body: found the body name '" + std::string(80, 'x') +
                            "... (300 bytes)', expected letters, digits, '_', '-' and '.' (not first), at most 100 "
                            "characters, since it names a file or folder; it has 300 characters");
-    // Every option once (review finding 10: a repeat was silently last-wins); -referencePoint once per body.
+    // Every option once (review finding 10: a repeat was silently last-wins); -referencePoint 'NAME (x y z)'
+    // once per body, an unnamed point or list once.
     expectCleanFailure("ok.nc", &s, "-hydroOnly -hydroOnly", "-hydroOnly: found it twice, expected it once");
     expectCleanFailure("ok.nc", &s, "-body a -body b", "-body: found it twice (a, b), expected it once");
     expectCleanFailure("ok.nc", &s, "-referencePoint '(0 0 -0.5)' -referencePoint '(0 0 -0.5)'",
+                       "-referencePoint: found it twice (-referencePoint (0 0 -0.5), -referencePoint (0 0 -0.5)), "
+                       "expected it once");
+    expectCleanFailure("ok.nc", &s, "-referencePoint 'ok (0 0 -0.5)' -referencePoint 'ok (0 0 -0.5)'",
                        "-referencePoint: found two points for body ok, expected one");
+    expectCleanFailure("ok.nc", &s, "-body a -bodies '(b)'", "-bodies: found -body and -bodies, expected one of them");
     expectCleanFailure("ok.nc", &s, "-frobnicate",
-                       "unknown option -frobnicate (capytaineToOFreq -help lists the options)");
+                       "found the unknown option -frobnicate, expected one of -case -body -bodies -referencePoint "
+                       "-hydroOnly -symmetry -help -version (capytaineToOFreq -help lists them)");
 }
 
 TEST(CapytaineCommandLine, WritesTheCaseAndLogsWhatItDid) {

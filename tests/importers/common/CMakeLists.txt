@@ -38,3 +38,9 @@ add_test(NAME importerLineEnds
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_line_ends.py
           --bin $<TARGET_FILE_DIR:wamitToOFreq> --work ${CMAKE_CURRENT_BINARY_DIR}/lineEnds)
 set_tests_properties(importerLineEnds PROPERTIES LABELS "badInput;sanitize")
+
+# The one -case rule (a missing case folder is created, and removed again when the write fails) and the one
+# all-or-nothing write of every importer (test_case_rule.py).
+add_test(NAME importerCaseRule
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_case_rule.py
+          --bin $<TARGET_FILE_DIR:wamitToOFreq> --work ${CMAKE_CURRENT_BINARY_DIR}/caseRule)

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "core/Errors.hpp"
+#include "../common/ImportTestSupport.hpp"
 #include "importers/aqwa/WaveNumber.hpp"
 #include "importers/nemoh/NemohCal.hpp"
 #include "importers/nemoh/NemohConventions.hpp"
@@ -31,6 +32,26 @@ namespace {
 
 const fs::path data = NEMOH_TEST_DATA;
 constexpr double pi = 3.14159265358979323846;
+
+using importtest::Imported;
+using importtest::lines;
+
+struct RunOptions {
+    std::vector<std::string> bodyNames;
+    std::vector<Vector3> referencePoints;
+};
+// importNemoh on the run directory `dir` (named `dir` in messages), with -bodies and -referencePoint as given.
+Imported importRun(const fs::path& dir, const std::string&, const RunOptions& o) {
+    ImportRequest r;
+    r.input = dir.string();
+    r.bodies = o.bodyNames;
+    for (const Vector3& p : o.referencePoints) r.referencePoints.push_back({"", p});
+    Log log;
+    Imported out;
+    out.imported = importNemoh(r, NemohOptions{}, log);
+    out.log = lines(log);
+    return out;
+}
 
 // A file with `text` in a fresh temporary directory.
 fs::path writeTemp(const std::string& name, const std::string& text) {
@@ -253,7 +274,7 @@ TEST(NemohConventions, ExcitationIsConjugatedAndMovedFromTheWaveMeasurementPoint
 // --- The hand-built single-body run (data/singleBody)
 
 TEST(NemohImport, SingleBodyRunGivesTheHandComputedDatabaseBodyAndForces) {
-    const NemohImport imp = importNemoh(data / "singleBody", "singleBody", {});
+    const Imported imp = importRun(data / "singleBody", "singleBody", {});
     ASSERT_EQ(imp.imported.databases.size(), 1u);
     const HydroDatabase& db = imp.imported.databases[0];
     EXPECT_EQ(db.name, "barge");  // mesh/barge.dat
@@ -309,7 +330,7 @@ TEST(NemohImport, SingleBodyRunGivesTheHandComputedDatabaseBodyAndForces) {
 // --- The hand-built two-body run (data/twoBodies): cross-body blocks, a DOF subset, periods, finite depth, XEFF
 
 TEST(NemohImport, TwoBodyRunGivesCrossBodyBlocksSortedFrequenciesAndShiftedPhases) {
-    const NemohImport imp = importNemoh(data / "twoBodies", "twoBodies", {});
+    const Imported imp = importRun(data / "twoBodies", "twoBodies", {});
     ASSERT_EQ(imp.imported.databases.size(), 2u);
     const HydroDatabase& fl = imp.imported.databases[0];
     const HydroDatabase& sp = imp.imported.databases[1];
@@ -362,23 +383,23 @@ TEST(NemohImport, TwoBodyRunGivesCrossBodyBlocksSortedFrequenciesAndShiftedPhase
 }
 
 TEST(NemohImport, BodyNamesAndReferencePointsFromOptions) {
-    NemohOptions o;
+    RunOptions o;
     o.bodyNames = {"a", "b"};
-    const NemohImport imp = importNemoh(data / "twoBodies", "twoBodies", o);
+    const Imported imp = importRun(data / "twoBodies", "twoBodies", o);
     EXPECT_EQ(imp.imported.databases[1].name, "b");
     EXPECT_EQ(imp.imported.databases[0].crossBody[0].otherName, "b");
     o.bodyNames = {"a"};
-    EXPECT_HAS(errorOf([&] { importNemoh(data / "twoBodies", "twoBodies", o); }),
+    EXPECT_HAS(errorOf([&] { importRun(data / "twoBodies", "twoBodies", o); }),
                "found 1 names in -bodies, expected 2");
-    NemohOptions p;
+    RunOptions p;
     p.referencePoints = {Vector3(0, 0, -0.4)};
-    EXPECT_HAS(errorOf([&] { importNemoh(data / "singleBody", "singleBody", p); }),
+    EXPECT_HAS(errorOf([&] { importRun(data / "singleBody", "singleBody", p); }),
                "found the -referencePoint point (0 0 -0.4) for barge, expected Nemoh.cal's rotation centre (0 0 -0.5)");
 }
 
 TEST(NemohImport, RejectsInconsistentRunsNamingFileAndLine) {
     const fs::path dir = fs::temp_directory_path() / "ofreq-nemoh-bad-run";
-    const auto err = [&]() { return errorOf([&] { importNemoh(dir, "run", {}); }); };
+    const auto err = [&]() { return errorOf([&] { importRun(dir, "run", {}); }); };
     // (A non-monotonic frequency grid needs three frequencies: test_nemoh_cli.py generates one.)
     // A mode count that does not fit: Kh.dat 5 x 5 for a 6-DOF body.
     copyTree(data / "singleBody", dir);
@@ -387,7 +408,7 @@ TEST(NemohImport, RejectsInconsistentRunsNamingFileAndLine) {
     // A missing required file.
     copyTree(data / "singleBody", dir);
     fs::remove(dir / "results/ExcitationForce.tec");
-    EXPECT_HAS(err(), "cannot find the file run/results/ExcitationForce.tec");
+    EXPECT_HAS(err(), "cannot find the file " + (dir / "results/ExcitationForce.tec").string());
     // The excitation has a zone fewer than Nemoh.cal's directions.
     copyTree(data / "singleBody", dir);
     {

@@ -219,7 +219,8 @@ def main():
         bad("-referencePoint that is not Nemoh.cal's rotation centre",
             r"run/Nemoh\.cal:9: found the -referencePoint point \(0 0 0\) for barge, expected Nemoh\.cal's rotation centre \(0 0 -0\.5\)",
             extra=("-referencePoints", "((0 0 0))"))
-        bad("-referencePoint with 4 numbers", r"found 4 numbers in -referencePoint,", extra=("-referencePoint", "(0 0 0 1)"))
+        bad("-referencePoint with 4 numbers", r"^-referencePoint: found 4 numbers in '\(0 0 0 1\)', expected x y z per body",
+            extra=("-referencePoint", "(0 0 0 1)"))
         bad("an unknown option", r"found the unknown option -rho", extra=("-rho", "1025"))
         # Every option once (review finding 10: a repeat was silently last-wins), both spellings of -referencePoint.
         bad("-bodies twice", r"^-bodies: found it twice \(\(a\), \(b\)\), expected it once$",
@@ -233,8 +234,9 @@ def main():
         p = run([imp, "-case", case, os.path.join(tmp, "nowhere")])
         check("a missing NEMOH directory", p.returncode == 1 and "found no directory" in p.stderr)
         p = run([imp, "-case", os.path.join(tmp, "nocase"), os.path.join(args.data, "singleBody")])
-        check("a missing case directory", p.returncode == 1 and "found no case directory" in p.stderr
-              and not os.path.exists(os.path.join(tmp, "nocase")))
+        # A missing -case folder is created (docs/importers/README.md, test_case_rule.py).
+        check("a missing case directory is created", p.returncode == 0
+              and os.path.isfile(os.path.join(tmp, "nocase", "constant", "hydroData", "barge")), p.stderr)
 
     print(f"{'FAILED: ' + ', '.join(FAILURES) if FAILURES else 'all passed'}")
     return 1 if FAILURES else 0

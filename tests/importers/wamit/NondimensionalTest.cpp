@@ -9,7 +9,7 @@
 #include "importers/wamit/RunConfig.hpp"
 
 using namespace ofreq;
-using namespace ofreq::wamit;
+using namespace ofreq::import::wamit;
 
 TEST(Modes, SixPerBodyRotationsFourToSix) {
     EXPECT_EQ(bodyOfMode(1), 0);

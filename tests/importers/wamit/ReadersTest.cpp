@@ -12,7 +12,7 @@
 #include "importers/wamit/RadiationFile.hpp"
 
 using namespace ofreq;
-using namespace ofreq::wamit;
+using namespace ofreq::import::wamit;
 using wamittest::inputError;
 
 namespace {

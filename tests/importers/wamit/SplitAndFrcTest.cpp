@@ -5,7 +5,7 @@
 #include "WamitTestSupport.hpp"
 #include "assembly/MomentumMatrix.hpp"
 #include "importers/wamit/BodySplit.hpp"
-#include "importers/wamit/CommandLine.hpp"
+#include "importers/ImporterMain.hpp"
 #include "importers/wamit/ExcitationFile.hpp"
 #include "importers/wamit/ForceControlFile.hpp"
 #include "importers/wamit/FrequencyGrid.hpp"
@@ -15,7 +15,7 @@
 #include "importers/wamit/RadiationFile.hpp"
 
 using namespace ofreq;
-using namespace ofreq::wamit;
+using namespace ofreq::import::wamit;
 using wamittest::inputError;
 
 namespace {
@@ -281,39 +281,53 @@ TEST(MassMatrixFile, Rm3NormalizedMassMatrices) {
                     "x.mmx: found no normalized mass matrix for body 1, expected one per body (1 bodies)");
 }
 
+// The shared command line (importers/ImporterMain) as wamitToOFreq declares it.
 TEST(CommandLine, OptionsListsAndErrors) {
-    const Options o =
-        parseCommandLine({"-case", "c", "wamit/rm3", "-rho", "1000", "-g", "9.81", "-bodies", "(float spar)",
-                          "-referencePoints", "((0 0 -0.72) (0 0 -21.29))", "-frc", "wamit/rm3.frc"});
-    EXPECT_EQ(o.caseDir, "c");
-    EXPECT_EQ(o.prefix, "wamit/rm3");
-    EXPECT_EQ(o.rho, 1000);
-    EXPECT_EQ(o.g, 9.81);
-    EXPECT_FALSE(o.ulen);
-    EXPECT_EQ(o.bodies, (std::vector<std::string>{"float", "spar"}));
-    EXPECT_EQ(o.referencePoints[1], Vector3(0, 0, -21.29));
-    EXPECT_EQ(o.frc, "wamit/rm3.frc");
+    using import::ImporterCommandLine;
+    double ulen = 0;
+    const import::ImporterSpec spec{"wamitToOFreq", "", "", "PREFIX", "prefix",
+                                    "found no PREFIX, expected the WAMIT run's file prefix (PREFIX.1, ...)",
+                                    {"-rho", "-g", "-bodies", "-body", "-referencePoint"},
+                                    {{"-ulen", "L", [&](const std::string& v) { ulen = std::stod(v); }}}};
+    const auto parse = [&](std::vector<std::string> args) { return import::parseImporterCommandLine(args, spec); };
+    const ImporterCommandLine o = parse({"-case", "c", "wamit/rm3", "-rho", "1000", "-g", "9.81", "-bodies",
+                                         "(float spar)", "-referencePoints", "((0 0 -0.72) (0 0 -21.29))"});
+    EXPECT_EQ(o.request.caseDir, "c");
+    EXPECT_EQ(o.request.input, "wamit/rm3");
+    EXPECT_EQ(o.request.rho, 1000);
+    EXPECT_EQ(o.request.g, 9.81);
+    EXPECT_EQ(o.request.bodies, (std::vector<std::string>{"float", "spar"}));
+    EXPECT_EQ(o.request.referencePoints[1].point, Vector3(0, 0, -21.29));
+    EXPECT_EQ(o.request.referencePoints[1].body, "");
     // -referencePoint is the spelling of every importer; WAMIT's old -referencePoints still works, with a note.
-    EXPECT_EQ(o.notes, std::vector<std::string>{"-referencePoints is spelt -referencePoint now (one spelling in "
-                                                "every importer); the old spelling still works"});
-    const Options spelt = parseCommandLine({"wamit/rm3", "-referencePoint", "((0 0 -0.72) (0 0 -21.29))"});
-    EXPECT_EQ(spelt.referencePoints, o.referencePoints);
+    EXPECT_EQ(o.notes.notes(), std::vector<std::string>{"note: -referencePoints is spelt -referencePoint now (one "
+                                                        "spelling in every importer); the old spelling still works"});
+    const ImporterCommandLine spelt = parse({"wamit/rm3", "-referencePoint", "((0 0 -0.72) (0 0 -21.29))"});
+    EXPECT_EQ(spelt.request.referencePoints.size(), 2u);
     EXPECT_TRUE(spelt.notes.empty());
-    EXPECT_EQ(parsePointList("(1 2 3)", "-referencePoints"), std::vector<Vector3>{Vector3(1, 2, 3)});
-    EXPECT_TRUE(parseCommandLine({"-help"}).help);
-    EXPECT_TRUE(parseCommandLine({"-version"}).version);
-    const auto message = [](std::vector<std::string> args) {
+    // Capytaine's form, accepted by every importer: 'NAME (x y z)', once per body, in any order.
+    const ImporterCommandLine named =
+        parse({"wamit/rm3", "-bodies", "(float spar)", "-referencePoint", "spar (0 0 -21.29)", "-referencePoint",
+               "float (0 0 -0.72)"});
+    EXPECT_EQ(import::referencePointsByBody(named.request.referencePoints, named.request.bodies),
+              (std::vector<Vector3>{Vector3(0, 0, -0.72), Vector3(0, 0, -21.29)}));
+    EXPECT_EQ(import::parsePointList("(1 2 3)", "-referencePoint").front().point, Vector3(1, 2, 3));
+    EXPECT_EQ(parse({"a", "-ulen", "2"}).request.input, "a");
+    EXPECT_EQ(ulen, 2);
+    EXPECT_TRUE(parse({"-help"}).help);
+    EXPECT_TRUE(parse({"-version"}).version);
+    const auto message = [&](std::vector<std::string> args) {
         try {
-            parseCommandLine(args);
-        } catch (const CommandLineError& e) {
+            parse(args);
+        } catch (const InputError& e) {
             return std::string(e.what());
         }
         return std::string("no error");
     };
-    EXPECT_EQ(message({}), "found no PREFIX, expected the WAMIT run's file prefix (PREFIX.1, ...)");
+    EXPECT_EQ(message({}), "found no PREFIX, expected the WAMIT run's file prefix (PREFIX.1, ...) (wamitToOFreq -help)");
     EXPECT_EQ(message({"a", "-rho", "-5"}), "-rho: found '-5', expected a positive number");
     EXPECT_EQ(message({"a", "-g"}), "-g: found nothing after it, expected its value");
-    EXPECT_EQ(message({"a", "-bodies", "(a a)"}), "-bodies: found a twice, expected distinct names");
+    EXPECT_EQ(message({"a", "-bodies", "(a a)"}), "-bodies: found the body name 'a' twice, expected distinct names");
     EXPECT_EQ(message({"a", "-bodies", "(1x)"}),
               "-bodies: found the body name '1x', expected a name that starts with a letter or '_': it is also a "
               "keyword of constant/bodies, where a name that starts with '1' can read as a number");
@@ -326,11 +340,14 @@ TEST(CommandLine, OptionsListsAndErrors) {
     EXPECT_NE(longName.find("it has 300 characters"), std::string::npos);
     EXPECT_LT(longName.size(), 400u);
     EXPECT_EQ(message({"a", "-referencePoints", "((0 0))"}),
-              "-referencePoint: found ')', expected a list of points '((x y z) (x y z) ...)'");
-    EXPECT_EQ(message({"a", "-bodies", "(x y)", "-referencePoints", "((0 0 0))"}),
-              "-referencePoint: found 1 points, expected one per body of -bodies (2)");
+              "-referencePoint: found 2 numbers in '((0 0))', expected x y z per body: '((x y z) ...)', '(x y z)' "
+              "or 'NAME (x y z)' (m)");
+    EXPECT_EQ(message({"a", "-referencePoint", "(0 0 0)", "-referencePoint", "b (0 0 0)"}),
+              "-referencePoint: found 'b (0 0 0)' after another -referencePoint, expected one list '((x y z) ...)' "
+              "or 'NAME (x y z)' once per body");
     EXPECT_EQ(message({"a", "b"}), "found a second PREFIX 'b' after 'a', expected one");
     EXPECT_EQ(message({"a", "-foo"}),
-              "found the option -foo, expected one of -case -rho -g -ulen -bodies -referencePoint -frc -out -symmetry "
-              "-help -version");
+              "found the unknown option -foo, expected one of -case -rho -g -bodies -body -referencePoint -ulen "
+              "-symmetry -help -version (wamitToOFreq -help lists them)");
+    EXPECT_EQ(message({"a", "-body", "x", "-bodies", "(y)"}), "-bodies: found -body and -bodies, expected one of them");
 }

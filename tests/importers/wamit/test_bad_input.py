@@ -138,8 +138,11 @@ CASES = [
     ("-referencePoint and -referencePoints", None, ["-referencePoint", "((0 0 0))", "-referencePoints", "((1 1 1))"],
      ["-referencePoint: found it twice (-referencePoint ((0 0 0)), -referencePoints ((1 1 1))), expected it once"]),
     ("-rho not a number", None, ["-rho", "heavy"], ["-rho: found 'heavy', expected a positive number"]),
-    ("unknown option", None, ["-depth", "70"], ["found the option -depth, expected one of -case -rho -g -ulen -bodies -referencePoint -frc -out -symmetry -help -version"]),
-    ("no case directory", None, ["-case", "nowhere"], ["found no directory nowhere, expected the case directory"]),
+    ("unknown option", None, ["-depth", "70"], ["found the unknown option -depth, expected one of -case -rho -g -bodies -body -referencePoint -ulen -frc -out -symmetry -help -version (wamitToOFreq -help lists them)"]),
+    # A missing -case folder is created (docs/importers/README.md); a file in its place is an error.
+    ("-case that is a file", None, ["-case", "run/tanker.1"], ["-case: found the file run/tanker.1, expected a case directory"]),
+    ("a named point for a body that is not there", None, ["-referencePoint", "hull (0 0 0)"],
+     ["-referencePoint: found the body hull, expected one of (body1)"]),
 ]
 
 

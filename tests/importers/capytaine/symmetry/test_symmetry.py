@@ -246,7 +246,7 @@ def run_checks(a):
     # The same three on the importer's command line: nothing written (the case is not even created).
     for extra, needles in ((["-symmetry", "yz"], ["-symmetry", "found 'yz', expected none or xz"]),
                            (["-symmetry", "3"], ["-symmetry", "found '3', expected none or xz"]),
-                           (["-symmetry"], ["-symmetry needs a value"])):
+                           (["-symmetry"], ["-symmetry: found nothing after it, expected its value"])):
         d = os.path.join(work, "D")
         expect_error([os.path.join(a.bin, "capytaineToOFreq"), "-case", d, os.path.join(HERE, "half.nc"), "-body",
                       "hull", "-referencePoint", REFERENCE_POINT, *extra], d, f"capytaineToOFreq {' '.join(extra)}",

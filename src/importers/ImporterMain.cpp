@@ -1,0 +1,306 @@
+#include "importers/ImporterMain.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <iostream>
+#include <new>
+
+#include "core/Errors.hpp"
+#include "core/Names.hpp"
+#include "core/Text.hpp"
+#include "importers/TextFile.hpp"
+
+namespace ofreq::import {
+namespace fs = std::filesystem;
+
+namespace {
+
+[[noreturn]] void optionError(const std::string& option, const std::string& message) {
+    throw InputError({"", 0, 0, option}, message);
+}
+
+// The words of a list option: '(' ')' ',' and blanks separate them.
+std::vector<std::string> listWords(const std::string& text) {
+    std::vector<std::string> out;
+    std::string cur;
+    for (char c : text) {
+        if (c == '(' || c == ')' || c == ',' || std::isspace(static_cast<unsigned char>(c))) {
+            if (!cur.empty()) out.push_back(cur);
+            cur.clear();
+        } else {
+            cur += c;
+        }
+    }
+    if (!cur.empty()) out.push_back(cur);
+    return out;
+}
+
+bool finiteNumber(const std::string& s, double& v) {
+    return parseNumber(s, v) && std::isfinite(v);
+}
+
+bool takes(const ImporterSpec& spec, const std::string& option) {
+    return std::find(spec.shared.begin(), spec.shared.end(), option) != spec.shared.end();
+}
+
+std::string optionList(const ImporterSpec& spec) {
+    std::string s = "-case";
+    for (const std::string& o : spec.shared) s += " " + o;
+    for (const ImporterOption& o : spec.options) s += " " + o.name;
+    return s + " -symmetry -help -version";
+}
+
+// The shared option `a` (one isShared accepts) with its value.
+void setShared(ImporterCommandLine& cl, const std::string& a, const std::string& value) {
+    ImportRequest& r = cl.request;
+    if (a == "-case") {
+        r.caseDir = value;
+    } else if (a == "-symmetry") {
+        r.symmetry = parseSymmetryOption(value);
+    } else if (a == "-bodies" || a == "-body") {
+        if (!r.bodiesOption.empty()) optionError(a, "found " + r.bodiesOption + " and " + a + ", expected one of them");
+        r.bodies = a == "-body" ? std::vector<std::string>{value} : parseNameList(value, a);
+        if (a == "-body") checkKeywordPathName(value, {"", 0, 0, a}, "body");
+        r.bodiesOption = a;
+    } else if (a == "-referencePoint" || a == "-referencePoints") {
+        if (a == "-referencePoints")
+            cl.notes.note(
+                "note: -referencePoints is spelt -referencePoint now (one spelling in every importer); the "
+                "old spelling still works");
+        std::vector<ReferencePoint> points = parsePointList(value, "-referencePoint");
+        const bool named = !points.front().body.empty();
+        if (!r.referencePoints.empty() && (!named || r.referencePoints.front().body.empty()))
+            optionError("-referencePoint", "found '" + quoteInput(value) + "' after another -referencePoint, " +
+                                               "expected one list '((x y z) ...)' or 'NAME (x y z)' once per body");
+        r.referencePoints.insert(r.referencePoints.end(), points.begin(), points.end());
+    } else if (a == "-rho") {
+        r.rho = parsePositiveOption(a, value);
+    } else if (a == "-g") {
+        r.g = parsePositiveOption(a, value);
+    }
+}
+
+const ImporterOption* ownOption(const ImporterSpec& spec, const std::string& a) {
+    for (const ImporterOption& o : spec.options)
+        if (o.name == a) return &o;
+    return nullptr;
+}
+
+// Whether `a` is a shared option this importer takes.
+bool isShared(const ImporterSpec& spec, const std::string& a) {
+    return a == "-case" || a == "-symmetry" || takes(spec, a == "-referencePoints" ? "-referencePoint" : a);
+}
+
+// Creates the missing folders of the case (mkdir -p) and, unless kept, removes what it created: a failed
+// import leaves no folder behind.
+class CreatedCase {
+public:
+    explicit CreatedCase(const fs::path& caseDir) {
+        std::error_code ec;
+        for (fs::path p = caseDir; !p.empty() && !fs::exists(fs::symlink_status(p, ec)); p = p.parent_path()) {
+            top_ = p;
+            if (p == p.parent_path()) break;
+        }
+        fs::create_directories(caseDir, ec);
+        if (ec) throw std::runtime_error("cannot create the case folder " + caseDir.string() + ": " + ec.message());
+    }
+    CreatedCase(const CreatedCase&) = delete;
+    CreatedCase& operator=(const CreatedCase&) = delete;
+    ~CreatedCase() {
+        std::error_code ec;
+        if (!kept_ && !top_.empty()) fs::remove_all(top_, ec);
+    }
+    bool created() const { return !top_.empty(); }
+    void keep() { kept_ = true; }
+
+private:
+    fs::path top_;  // the outermost folder it created; empty: the case was there
+    bool kept_ = false;
+};
+
+void writeCase(const ImportRequest& r, const ImportedCase& c, const Log& log) {
+    std::error_code ec;
+    std::cout << '\n';
+    for (const char* rel : {"constant/bodies", "constant/forces"}) {
+        const bool writes = std::string(rel) == "constant/bodies" ? !c.bodies.empty() : !c.forces.empty();
+        if (writes && fs::exists(r.caseDir / rel, ec)) std::cout << "replacing " << rel << '\n';
+    }
+    checkFiniteImport(c);  // before any folder is made
+    CreatedCase folder(r.caseDir);
+    if (folder.created()) std::cout << "created the case directory " << r.caseDir.string() << '\n';
+    const std::vector<std::string> written = writeImportedCase(r.caseDir, c, c.header);
+    folder.keep();
+    for (const std::string& w : written) std::cout << "wrote " << w << '\n';
+    const std::size_t warnings = log.warnings().size();
+    if (warnings) std::cout << warnings << (warnings == 1 ? " warning" : " warnings") << '\n';
+    std::cout << controlDictLogLine(written) << '\n';
+}
+
+int run(int argc, char** argv, const ImporterSpec& spec, const ImportFunction& import) {
+    const ImporterCommandLine cl = parseImporterCommandLine(std::vector<std::string>(argv + 1, argv + argc), spec);
+    if (cl.help) {
+        std::cout << spec.usage;
+        return 0;
+    }
+    if (cl.version) {
+        std::cout << spec.app << " " << OFREQ_VERSION << '\n';
+        return 0;
+    }
+    const ImportRequest& r = cl.request;
+    std::cout << spec.app << " " << OFREQ_VERSION << ": " << spec.title << "\ncase: " << r.caseDir.string() << '\n'
+              << spec.inputLabel << ": " << r.input << "\n\n";
+    std::error_code ec;
+    if (fs::exists(r.caseDir, ec) && !fs::is_directory(r.caseDir, ec))
+        optionError("-case", "found the file " + quoteInput(r.caseDir.string()) + ", expected a case directory");
+    Log log = cl.notes;
+    ImportedCase c;
+    try {
+        c = import(r, log);
+        noteLines(log, declareSymmetry(c, r.symmetry));
+    } catch (...) {
+        log.print(std::cout);  // what was read before the error
+        throw;
+    }
+    log.print(std::cout);
+    writeCase(r, c, log);
+    std::cout << "End\n";
+    return 0;
+}
+
+}  // namespace
+
+double parsePositiveOption(const std::string& option, const std::string& text) {
+    double v = 0;
+    if (!finiteNumber(text, v) || !(v > 0))
+        optionError(option, "found '" + quoteInput(text) + "', expected a positive number");
+    return v;
+}
+
+std::vector<std::string> parseNameList(const std::string& text, const std::string& option) {
+    const std::vector<std::string> names = listWords(text);
+    if (names.empty()) optionError(option, "found an empty list, expected at least one name '(a b ...)'");
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        // The one name rule of every importer (core/Names): a body name becomes constant/hydroData/<name> and a
+        // keyword of constant/bodies.
+        checkKeywordPathName(names[i], {"", 0, 0, option}, "body");
+        for (std::size_t j = 0; j < i; ++j)
+            if (names[j] == names[i])
+                optionError(option, "found the body name '" + names[i] + "' twice, expected distinct names");
+    }
+    return names;
+}
+
+std::vector<ReferencePoint> parsePointList(const std::string& text, const std::string& option) {
+    std::vector<std::string> w = listWords(text);
+    std::string name;
+    double v = 0;
+    if (!w.empty() && !finiteNumber(w.front(), v)) {
+        name = w.front();
+        w.erase(w.begin());
+    }
+    std::vector<ReferencePoint> out;
+    for (std::size_t k = 0; k + 2 < w.size() && w.size() % 3 == 0; k += 3) {
+        ReferencePoint p{name, Vector3::Zero()};
+        for (int c = 0; c < 3; ++c)
+            if (!finiteNumber(w[k + c], p.point[c]))
+                optionError(option, "found '" + quoteInput(w[k + c]) + "', expected a finite number (m)");
+        out.push_back(p);
+    }
+    if (out.empty() || (!name.empty() && out.size() != 1))
+        optionError(option, "found " + std::to_string(w.size()) + " numbers in '" + quoteInput(text) +
+                                "', expected x y z per body: '((x y z) ...)', '(x y z)' or 'NAME (x y z)' (m)");
+    return out;
+}
+
+namespace {
+
+// The importer's one argument (PREFIX, FILE.nc, ...), or an error for an unknown option or a second argument.
+void setInput(ImporterCommandLine& cl, const ImporterSpec& spec, const std::string& a) {
+    if (a.size() > 1 && a[0] == '-')
+        optionError("", "found the unknown option " + quoteInput(a) + ", expected one of " + optionList(spec) + " (" +
+                            spec.app + " -help lists them)");
+    if (!cl.request.input.empty())
+        optionError("", "found a second " + spec.inputName + " '" + quoteInput(a) + "' after '" +
+                            quoteInput(cl.request.input) + "', expected one");
+    cl.request.input = a;
+}
+
+// 'NAME (x y z)' is given once per body; every other option once (a repeat was silently last-wins).
+void seenOnce(OptionsGivenOnce& once, const std::string& a, const std::string& value) {
+    if (a != "-referencePoint" && a != "-referencePoints") return once.seen(a, value);
+    double v = 0;
+    const std::vector<std::string> w = listWords(value);
+    if (w.empty() || finiteNumber(w.front(), v)) once.seen("-referencePoint", value, a);
+}
+
+}  // namespace
+
+ImporterCommandLine parseImporterCommandLine(const std::vector<std::string>& args, const ImporterSpec& spec) {
+    ImporterCommandLine cl;
+    OptionsGivenOnce once;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        cl.help = a == "-help" || a == "--help" || a == "-h";
+        cl.version = a == "-version" || a == "--version";
+        if (cl.help || cl.version) return cl;
+        const ImporterOption* own = ownOption(spec, a);
+        if (!own && !isShared(spec, a)) {
+            setInput(cl, spec, a);
+            continue;
+        }
+        const bool flag = own && own->argument.empty();
+        if (!flag && i + 1 >= args.size()) optionError(a, "found nothing after it, expected its value");
+        const std::string value = flag ? "" : args[++i];
+        seenOnce(once, a, value);
+        if (own)
+            own->set(value);
+        else
+            setShared(cl, a, value);
+    }
+    if (cl.request.input.empty()) optionError("", spec.missingInput + " (" + spec.app + " -help)");
+    return cl;
+}
+
+int importerMain(int argc, char** argv, const ImporterSpec& spec, const ImportFunction& import) {
+    try {
+        return run(argc, argv, spec, import);
+    } catch (const std::bad_alloc&) {
+        std::cerr << spec.app << ": error: out of memory\n";
+    } catch (const std::exception& e) {
+        std::cerr << spec.app << ": error: " << e.what() << '\n';
+    }
+    return 1;
+}
+
+std::vector<Vector3> referencePointsByBody(const std::vector<ReferencePoint>& points,
+                                           const std::vector<std::string>& names) {
+    std::vector<Vector3> out;
+    if (points.empty() || points.front().body.empty()) {
+        for (const ReferencePoint& p : points) out.push_back(p.point);
+        return out;
+    }
+    std::string known;
+    for (const std::string& n : names) known += (known.empty() ? "" : " ") + n;
+    std::vector<const ReferencePoint*> byBody(names.size(), nullptr);
+    for (const ReferencePoint& p : points) {
+        const auto it = std::find(names.begin(), names.end(), p.body);
+        if (it == names.end())
+            optionError("-referencePoint",
+                        "found the body " + quoteInput(p.body) + ", expected one of (" + known + ")");
+        const std::size_t b = static_cast<std::size_t>(it - names.begin());
+        if (byBody[b]) optionError("-referencePoint", "found two points for body " + p.body + ", expected one");
+        byBody[b] = &p;
+    }
+    for (std::size_t b = 0; b < names.size(); ++b) {
+        if (!byBody[b])
+            optionError("-referencePoint", "found no point for body " + names[b] +
+                                               ", expected 'NAME (x y z)' for "
+                                               "each of (" +
+                                               known + ")");
+        out.push_back(byBody[b]->point);
+    }
+    return out;
+}
+
+}  // namespace ofreq::import
