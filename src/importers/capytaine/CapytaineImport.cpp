@@ -110,16 +110,16 @@ bool samePoint(const Vector3& a, const Vector3& b) {
 
 }  // namespace
 
-ImportedCase convertCapytaineDataset(const CapytaineDataset& ds, const ImportOptions& o, Log& notes) {
-    ImportedCase result;
-    std::vector<std::string> log;
-    const BodyLayout layout = splitDofNames(ds.dofNames, {ds.file, 0, 0, "influenced_dof"});
-    const std::vector<std::string> names = caseNames(layout, o, ds.file);
-    const std::size_t nb = layout.bodies.size();
+// Each body's reference point and where it came from (the log and the metadata say).
+struct Points {
+    std::vector<Vector3> at;
+    std::vector<std::string> from;
+};
 
-    // Reference points: the dataset's rotation_center, or -referencePoint; both must agree where both are given.
-    std::vector<Vector3> reference(nb);
-    std::vector<std::string> referenceFrom(nb);
+// -referencePoint: 'NAME (x y z)' by the dataset's or the case's name, or an unnamed list in the dataset's order.
+void givenPoints(Points& points, const ImportOptions& o, const BodyLayout& layout,
+                 const std::vector<std::string>& names) {
+    const std::size_t nb = layout.bodies.size();
     for (std::size_t k = 0; k < o.referencePoints.size(); ++k) {
         const auto& [who, p] = o.referencePoints[k];
         bool matched = false;
@@ -128,52 +128,60 @@ ImportedCase convertCapytaineDataset(const CapytaineDataset& ds, const ImportOpt
             const bool match = who.empty() ? o.referencePoints.size() == nb && b == k
                                            : (who == layout.bodies[b].name || who == names[b]);
             if (!match) continue;
-            if (!referenceFrom[b].empty())
+            if (!points.from[b].empty())
                 throw InputError({"", 0, 0, "-referencePoint"},
                                  "found two points for body " + names[b] + ", expected one");
-            reference[b] = p;
-            referenceFrom[b] = "-referencePoint";
+            points.at[b] = p;
+            points.from[b] = "-referencePoint";
             matched = true;
         }
         if (!matched) {
             std::string known;
             for (std::size_t b = 0; b < nb; ++b) known += (b ? " " : "") + names[b];
             throw InputError({"", 0, 0, "-referencePoint"},
-                             who.empty()
-                                 ? "found " + std::to_string(o.referencePoints.size()) +
-                                       " points without a body name for a dataset with " + std::to_string(nb) +
-                                       " bodies, expected -referencePoint 'NAME (x y z)' for each of (" + known +
-                                       "), or one list of " + std::to_string(nb) + " points"
-                                 : "found the body " + who + ", expected one of (" + known + ")");
+                             who.empty() ? "found " + std::to_string(o.referencePoints.size()) +
+                                               " points without a body name for a dataset with " + std::to_string(nb) +
+                                               " bodies, expected -referencePoint 'NAME (x y z)' for each of (" +
+                                               known + "), or one list of " + std::to_string(nb) + " points"
+                                         : "found the body " + who + ", expected one of (" + known + ")");
         }
     }
+}
+
+// The dataset's rotation_center, which a given point must equal; for a body that only translates, its centre of
+// mass or the origin.
+Points referencePoints(const CapytaineDataset& ds, const ImportOptions& o, const BodyLayout& layout,
+                       const std::vector<std::string>& names, std::vector<std::string>& log) {
+    const std::size_t nb = layout.bodies.size();
+    Points points{std::vector<Vector3>(nb), std::vector<std::string>(nb)};
+    givenPoints(points, o, layout, names);
     for (std::size_t b = 0; b < nb; ++b) {
         for (const auto& [who, p] : ds.rotationCentres) {
             if (!(who == layout.bodies[b].name || (nb == 1 && ds.rotationCentres.size() == 1))) continue;
-            if (!referenceFrom[b].empty() && !samePoint(reference[b], p))
-                throw InputError({"", 0, 0, "-referencePoint"}, "found " + point(reference[b]) + " for body " +
+            if (!points.from[b].empty() && !samePoint(points.at[b], p))
+                throw InputError({"", 0, 0, "-referencePoint"}, "found " + point(points.at[b]) + " for body " +
                                                                     names[b] + ", expected the dataset's " +
                                                                     "rotation_center " + point(p) +
                                                                     " (the coefficients are about that point)");
-            reference[b] = p;
-            referenceFrom[b] = "rotation_center";
+            points.at[b] = p;
+            points.from[b] = "rotation_center";
         }
         // A body that only translates has coefficients independent of the point (no moments, no rotations):
         // take its centre of mass where the dataset has one (Capytaine 3.x), else the origin, and say so.
         const std::vector<Dof>& dofs = layout.bodies[b].dofs;
         const bool translatesOnly = std::all_of(dofs.begin(), dofs.end(), [](Dof d) { return !isRotation(d); });
-        if (referenceFrom[b].empty() && translatesOnly) {
-            reference[b] = Vector3::Zero();
-            referenceFrom[b] = "the origin (translational DOFs only)";
+        if (points.from[b].empty() && translatesOnly) {
+            points.at[b] = Vector3::Zero();
+            points.from[b] = "the origin (translational DOFs only)";
             for (const auto& [who, c] : ds.centresOfMass)
                 if (who == layout.bodies[b].name || (nb == 1 && ds.centresOfMass.size() == 1)) {
-                    reference[b] = c;
-                    referenceFrom[b] = "center_of_mass (translational DOFs only)";
+                    points.at[b] = c;
+                    points.from[b] = "center_of_mass (translational DOFs only)";
                 }
             log.push_back("body " + names[b] + ": only translational DOFs " + dofList(dofs) + ", so no rotation " +
-                          "centre is needed: referencePoint " + point(reference[b]) + ", " + referenceFrom[b]);
+                          "centre is needed: referencePoint " + point(points.at[b]) + ", " + points.from[b]);
         }
-        if (referenceFrom[b].empty())
+        if (points.from[b].empty())
             throw InputError({ds.file, 0, 0, "rotation_center"},
                              "found no rotation centre for body " + names[b] + ", expected -referencePoint '" +
                                  (nb > 1 ? names[b] + " " : std::string()) +
@@ -181,7 +189,11 @@ ImportedCase convertCapytaineDataset(const CapytaineDataset& ds, const ImportOpt
                                  "datasets do not store it)");
     }
 
-    // The grids in oFreq's units.
+    return points;
+}
+
+// The wave directions in degrees, each finite.
+std::vector<double> directionsInDegrees(const CapytaineDataset& ds) {
     std::vector<double> degrees;
     for (double r : ds.waveDirection) {
         degrees.push_back(radiansToDegrees(r));
@@ -192,6 +204,11 @@ ImportedCase convertCapytaineDataset(const CapytaineDataset& ds, const ImportOpt
                                  "finite directions of constant/hydroData");
     }
 
+    return degrees;
+}
+
+void logDataset(const CapytaineDataset& ds, std::size_t nb, const std::vector<double>& degrees,
+                std::vector<std::string>& log) {
     log.push_back("Capytaine " + (ds.version.empty() ? std::string("(version not recorded)") : ds.version) +
                   " dataset, " + ds.format + ", " + std::to_string(ds.dofNames.size()) + " DOFs, " +
                   std::to_string(nb) + (nb == 1 ? " body" : " bodies"));
@@ -212,7 +229,10 @@ ImportedCase convertCapytaineDataset(const CapytaineDataset& ds, const ImportOpt
         log.push_back(
             "warning: the dataset has no hydrostatic_stiffness: the hydroData's hydrostaticStiffness is zero "
             "(add the restoring as a user force)");
+}
 
+// The metadata every database of the dataset shares.
+std::vector<std::string> commonMetadata(const CapytaineDataset& ds) {
     std::vector<std::string> common{
         "program Capytaine",
         "file " + quote(ds.file),
@@ -228,68 +248,132 @@ ImportedCase convertCapytaineDataset(const CapytaineDataset& ds, const ImportOpt
                          (std::isinf(*ds.waterDepth) ? std::string("infinite") : formatNumber(*ds.waterDepth, 17)));
     if (!ds.hydrostaticStiffness) common.push_back("hydrostaticStiffness " + quote("zero: not in the dataset"));
 
-    const auto nf = static_cast<Eigen::Index>(ds.omega.size());
-    for (std::size_t b = 0; b < nb; ++b) {
-        const BodyDofs& me = layout.bodies[b];
-        const auto nd = static_cast<Eigen::Index>(me.dofs.size());
-        HydroDatabase db;
-        db.name = names[b];
-        db.dofs = me.dofs;
-        db.referencePoint = reference[b];
-        db.frequencies = ds.omega;
-        db.directions = degrees;
-        db.metadata = common;
-        if (layout.multiBody) db.metadata.push_back("datasetBody " + quote(me.name));
-        db.metadata.push_back("referencePoint " + point(reference[b]));
-        db.metadata.push_back("referencePointFrom " + quote(referenceFrom[b]));
-        db.hydrostaticStiffness =
-            ds.hydrostaticStiffness ? block(*ds.hydrostaticStiffness, me, me) : MatrixX::Zero(nd, nd);
-        for (std::size_t f = 0; f < ds.omega.size(); ++f) {
-            db.addedMass.push_back(block(ds.addedMass[f], me, me));
-            db.damping.push_back(block(ds.damping[f], me, me));
-        }
-        if (ds.addedMassInfinite.size() > 0) db.addedMassInfinite = block(ds.addedMassInfinite, me, me);
-        for (const MatrixXc& e : ds.excitation) {
-            MatrixXc mine(nd, nf);
-            for (Eigen::Index i = 0; i < nd; ++i)
-                for (Eigen::Index k = 0; k < nf; ++k)
-                    mine(i, k) =
-                        conjugateTimeConvention(e(static_cast<Eigen::Index>(me.index[static_cast<std::size_t>(i)]), k));
-            db.excitation.push_back(std::move(mine));
-        }
-        for (std::size_t c = 0; c < nb; ++c) {
-            if (c == b) continue;
-            const BodyDofs& other = layout.bodies[c];
-            HydroCrossBlock x;
-            x.otherName = names[c];
-            for (std::size_t f = 0; f < ds.omega.size(); ++f) {
-                x.addedMass.push_back(block(ds.addedMass[f], me, other));
-                x.damping.push_back(block(ds.damping[f], me, other));
-            }
-            if (ds.addedMassInfinite.size() > 0) x.addedMassInfinite = block(ds.addedMassInfinite, me, other);
-            if (ds.hydrostaticStiffness) {
-                const MatrixX k = block(*ds.hydrostaticStiffness, me, other);
-                if ((k.array() != 0).any()) x.stiffness = k;
-            }
-            db.crossBody.push_back(std::move(x));
-        }
-        log.push_back(
-            "body " + names[b] + (layout.multiBody ? " (" + me.name + "__*)" : std::string()) + ": dofs " +
-            dofList(me.dofs) + ", referencePoint " + point(reference[b]) + " from " + referenceFrom[b] +
-            (nb > 1 ? ", cross-body blocks with " + std::to_string(nb - 1) + " other bod" + (nb > 2 ? "ies" : "y")
-                    : std::string()));
-        result.databases.push_back(std::move(db));
-    }
+    return common;
+}
 
-    // Mass properties: each body's block of inertia_matrix on its DOFs, about its reference point.
+HydroDatabase bodyDatabase(const CapytaineDataset& ds, const BodyLayout& layout, const std::vector<std::string>& names,
+                           const Points& points, std::size_t b, const std::vector<double>& degrees,
+                           std::vector<std::string>& log) {
+    const std::size_t nb = layout.bodies.size();
+    const auto nf = static_cast<Eigen::Index>(ds.omega.size());
+    const BodyDofs& me = layout.bodies[b];
+    const auto nd = static_cast<Eigen::Index>(me.dofs.size());
+    HydroDatabase db;
+    db.name = names[b];
+    db.dofs = me.dofs;
+    db.referencePoint = points.at[b];
+    db.frequencies = ds.omega;
+    db.directions = degrees;
+    db.metadata = commonMetadata(ds);
+    if (layout.multiBody) db.metadata.push_back("datasetBody " + quote(me.name));
+    db.metadata.push_back("referencePoint " + point(points.at[b]));
+    db.metadata.push_back("referencePointFrom " + quote(points.from[b]));
+    db.hydrostaticStiffness = ds.hydrostaticStiffness ? block(*ds.hydrostaticStiffness, me, me) : MatrixX::Zero(nd, nd);
+    for (std::size_t f = 0; f < ds.omega.size(); ++f) {
+        db.addedMass.push_back(block(ds.addedMass[f], me, me));
+        db.damping.push_back(block(ds.damping[f], me, me));
+    }
+    if (ds.addedMassInfinite.size() > 0) db.addedMassInfinite = block(ds.addedMassInfinite, me, me);
+    for (const MatrixXc& e : ds.excitation) {
+        MatrixXc mine(nd, nf);
+        for (Eigen::Index i = 0; i < nd; ++i)
+            for (Eigen::Index k = 0; k < nf; ++k)
+                mine(i, k) =
+                    conjugateTimeConvention(e(static_cast<Eigen::Index>(me.index[static_cast<std::size_t>(i)]), k));
+        db.excitation.push_back(std::move(mine));
+    }
+    for (std::size_t c = 0; c < nb; ++c) {
+        if (c == b) continue;
+        const BodyDofs& other = layout.bodies[c];
+        HydroCrossBlock x;
+        x.otherName = names[c];
+        for (std::size_t f = 0; f < ds.omega.size(); ++f) {
+            x.addedMass.push_back(block(ds.addedMass[f], me, other));
+            x.damping.push_back(block(ds.damping[f], me, other));
+        }
+        if (ds.addedMassInfinite.size() > 0) x.addedMassInfinite = block(ds.addedMassInfinite, me, other);
+        if (ds.hydrostaticStiffness) {
+            const MatrixX k = block(*ds.hydrostaticStiffness, me, other);
+            if ((k.array() != 0).any()) x.stiffness = k;
+        }
+        db.crossBody.push_back(std::move(x));
+    }
+    log.push_back("body " + names[b] + (layout.multiBody ? " (" + me.name + "__*)" : std::string()) + ": dofs " +
+                  dofList(me.dofs) + ", referencePoint " + point(points.at[b]) + " from " + points.from[b] +
+                  (nb > 1 ? ", cross-body blocks with " + std::to_string(nb - 1) + " other bod" + (nb > 2 ? "ies" : "y")
+                          : std::string()));
+    return db;
+}
+
+// Body `me`'s mass properties from its block of inertia_matrix, about its reference point `at`.
+ImportedBody massBody(const CapytaineDataset& ds, const MatrixX& m, const BodyDofs& me, const std::string& name,
+                      const Vector3& at, std::size_t nb, std::vector<std::string>& log) {
+    // A centre-of-mass component that the DOFs' couplings do not hold: the dataset's center_of_mass
+    // (Capytaine 3.x) where it has one, else the reference point's.
+    Vector3 otherwise = at;
+    std::string otherwiseFrom = "the reference point";
+    for (const auto& [who, c] : ds.centresOfMass)
+        if (who == me.name || (nb == 1 && ds.centresOfMass.size() == 1)) {
+            otherwise = c;
+            otherwiseFrom = "the dataset's center_of_mass";
+        }
+    MassSplit split;
+    try {
+        split = splitMassMatrix(block(m, me, me), me.dofs, at, otherwise, name);
+    } catch (const std::runtime_error& e) {
+        throw InputError({ds.file, 0, 0, "inertia_matrix"},
+                         e.what() + std::string(" ([[m I, -m S(r)], [m S(r), J]] about the reference point; "
+                                                "use -hydroOnly to skip it)"));
+    }
+    if (!std::isfinite(split.mass) || !split.centreOfMass.allFinite() || !split.inertia.allFinite())
+        throw InputError({ds.file, 0, 0, "inertia_matrix"},
+                         "found the block of body " + name + " (largest entry " +
+                             formatNumber(block(m, me, me).cwiseAbs().maxCoeff(), 10) +
+                             "), whose mass, centre of mass or inertia about it is not finite, expected " +
+                             "finite mass, centreOfMass and inertia of constant/bodies (use -hydroOnly to " +
+                             "skip it)");
+    ImportedBody body;
+    body.name = name;
+    body.hydroBody = name;
+    body.mass = split.mass;
+    body.centreOfMass = split.centreOfMass;
+    body.inertia = split.inertia;
+    body.referencePoint = at;
+    if (me.dofs.size() < 6) body.dofs = me.dofs;
+    body.comment = "from inertia_matrix of " + ds.file + " (Capytaine), about the reference point";
+    log.push_back("body " + name + ": mass " + num(body.mass) + " kg, centreOfMass " + point(body.centreOfMass) +
+                  " (from inertia_matrix about the reference point)");
+    logUndetermined(log, name, me.dofs, split, otherwiseFrom);
+    // Capytaine 3.x also stores center_of_mass: the matrix and it must tell the same story.
+    for (const auto& [who, c] : ds.centresOfMass) {
+        if (!(who == me.name || (nb == 1 && ds.centresOfMass.size() == 1))) continue;
+        if ((c - body.centreOfMass).norm() > 1e-6 * std::max(1.0, c.norm()))
+            log.push_back("warning: body " + name + ": the centre of mass in inertia_matrix " +
+                          point(body.centreOfMass) + " differs from the dataset's center_of_mass " + point(c) +
+                          "; constant/bodies uses inertia_matrix's");
+    }
+    return body;
+}
+
+// Mass properties: each body's block of inertia_matrix on its DOFs, about its reference point (none with
+// -hydroOnly, without inertia_matrix, or when a body only rotates).
+std::vector<ImportedBody> massProperties(const CapytaineDataset& ds, const ImportOptions& o, const BodyLayout& layout,
+                                         const std::vector<std::string>& names, const Points& points,
+                                         std::vector<std::string>& log) {
+    const std::size_t nb = layout.bodies.size();
+    std::vector<ImportedBody> bodies;
     if (o.hydroOnly) {
         log.push_back("constant/bodies: not written (-hydroOnly)");
-    } else if (!ds.inertiaMatrix) {
+        return bodies;
+    }
+    if (!ds.inertiaMatrix) {
         log.push_back("constant/bodies: not written (the dataset has no inertia_matrix)");
-    } else if (const auto rotor = std::find_if(
-                   layout.bodies.begin(), layout.bodies.end(),
-                   [](const BodyDofs& me) { return std::all_of(me.dofs.begin(), me.dofs.end(), isRotation); });
-               rotor != layout.bodies.end()) {
+        return bodies;
+    }
+    if (const auto rotor =
+            std::find_if(layout.bodies.begin(), layout.bodies.end(),
+                         [](const BodyDofs& me) { return std::all_of(me.dofs.begin(), me.dofs.end(), isRotation); });
+        rotor != layout.bodies.end()) {
         // No translation, no mass: inertia_matrix holds only J = I_G + m (|r|^2 I - r r^T) about the reference
         // point, from which neither m nor G can be had. A body of constant/bodies needs both, and a made-up
         // mass would be wrong the moment a translation is added, so nothing is written (every body or none).
@@ -297,65 +381,33 @@ ImportedCase convertCapytaineDataset(const CapytaineDataset& ds, const ImportOpt
         log.push_back("warning: constant/bodies: not written: body " + name + " has only rotational DOFs " +
                       dofList(rotor->dofs) + ", so inertia_matrix holds its moments of inertia about the reference " +
                       "point but no mass; write constant/bodies by hand (mass, centreOfMass, inertia about it)");
-    } else {
-        const MatrixX& m = *ds.inertiaMatrix;
-        const double size = m.cwiseAbs().maxCoeff();
-        for (std::size_t b = 0; b < nb; ++b)
-            for (std::size_t c = 0; c < nb; ++c)
-                if (c != b && block(m, layout.bodies[b], layout.bodies[c]).cwiseAbs().maxCoeff() > 1e-9 * size)
-                    throw InputError(
-                        {ds.file, 0, 0, "inertia_matrix"},
-                        "found a non-zero block between bodies " + names[b] + " and " + names[c] +
-                            ", expected a block-diagonal matrix (rigid bodies; use -hydroOnly to skip it)");
-        for (std::size_t b = 0; b < nb; ++b) {
-            const BodyDofs& me = layout.bodies[b];
-            // A centre-of-mass component that the DOFs' couplings do not hold: the dataset's center_of_mass
-            // (Capytaine 3.x) where it has one, else the reference point's.
-            Vector3 otherwise = reference[b];
-            std::string otherwiseFrom = "the reference point";
-            for (const auto& [who, c] : ds.centresOfMass)
-                if (who == me.name || (nb == 1 && ds.centresOfMass.size() == 1)) {
-                    otherwise = c;
-                    otherwiseFrom = "the dataset's center_of_mass";
-                }
-            MassSplit split;
-            try {
-                split = splitMassMatrix(block(m, me, me), me.dofs, reference[b], otherwise, names[b]);
-            } catch (const std::runtime_error& e) {
-                throw InputError({ds.file, 0, 0, "inertia_matrix"},
-                                 e.what() + std::string(" ([[m I, -m S(r)], [m S(r), J]] about the reference point; "
-                                                        "use -hydroOnly to skip it)"));
-            }
-            if (!std::isfinite(split.mass) || !split.centreOfMass.allFinite() || !split.inertia.allFinite())
-                throw InputError({ds.file, 0, 0, "inertia_matrix"},
-                                 "found the block of body " + names[b] + " (largest entry " +
-                                     formatNumber(block(m, me, me).cwiseAbs().maxCoeff(), 10) +
-                                     "), whose mass, centre of mass or inertia about it is not finite, expected " +
-                                     "finite mass, centreOfMass and inertia of constant/bodies (use -hydroOnly to " +
-                                     "skip it)");
-            ImportedBody body;
-            body.name = names[b];
-            body.hydroBody = names[b];
-            body.mass = split.mass;
-            body.centreOfMass = split.centreOfMass;
-            body.inertia = split.inertia;
-            body.referencePoint = reference[b];
-            if (me.dofs.size() < 6) body.dofs = me.dofs;
-            body.comment = "from inertia_matrix of " + ds.file + " (Capytaine), about the reference point";
-            log.push_back("body " + names[b] + ": mass " + num(body.mass) + " kg, centreOfMass " +
-                          point(body.centreOfMass) + " (from inertia_matrix about the reference point)");
-            logUndetermined(log, names[b], me.dofs, split, otherwiseFrom);
-            // Capytaine 3.x also stores center_of_mass: the matrix and it must tell the same story.
-            for (const auto& [who, c] : ds.centresOfMass) {
-                if (!(who == me.name || (nb == 1 && ds.centresOfMass.size() == 1))) continue;
-                if ((c - body.centreOfMass).norm() > 1e-6 * std::max(1.0, c.norm()))
-                    log.push_back("warning: body " + names[b] + ": the centre of mass in inertia_matrix " +
-                                  point(body.centreOfMass) + " differs from the dataset's center_of_mass " + point(c) +
-                                  "; constant/bodies uses inertia_matrix's");
-            }
-            result.bodies.push_back(std::move(body));
-        }
+        return bodies;
     }
+    const MatrixX& m = *ds.inertiaMatrix;
+    const double size = m.cwiseAbs().maxCoeff();
+    for (std::size_t b = 0; b < nb; ++b)
+        for (std::size_t c = 0; c < nb; ++c)
+            if (c != b && block(m, layout.bodies[b], layout.bodies[c]).cwiseAbs().maxCoeff() > 1e-9 * size)
+                throw InputError({ds.file, 0, 0, "inertia_matrix"},
+                                 "found a non-zero block between bodies " + names[b] + " and " + names[c] +
+                                     ", expected a block-diagonal matrix (rigid bodies; use -hydroOnly to skip it)");
+    for (std::size_t b = 0; b < nb; ++b)
+        bodies.push_back(massBody(ds, m, layout.bodies[b], names[b], points.at[b], nb, log));
+    return bodies;
+}
+
+ImportedCase convertCapytaineDataset(const CapytaineDataset& ds, const ImportOptions& o, Log& notes) {
+    ImportedCase result;
+    std::vector<std::string> log;
+    const BodyLayout layout = splitDofNames(ds.dofNames, {ds.file, 0, 0, "influenced_dof"});
+    const std::vector<std::string> names = caseNames(layout, o, ds.file);
+    const std::size_t nb = layout.bodies.size();
+    const Points points = referencePoints(ds, o, layout, names, log);
+    const std::vector<double> degrees = directionsInDegrees(ds);
+    logDataset(ds, nb, degrees, log);
+    for (std::size_t b = 0; b < nb; ++b)
+        result.databases.push_back(bodyDatabase(ds, layout, names, points, b, degrees, log));
+    result.bodies = massProperties(ds, o, layout, names, points, log);
     noteLines(notes, log);
     return result;
 }
