@@ -170,16 +170,11 @@ std::vector<std::pair<std::string, Vector3>> points(Reader& r, const std::string
     return out;
 }
 
-}  // namespace
+// --- read and check, one group of variables each
 
-CapytaineDataset readCapytaineDataset(const NetcdfFile& file) {
-    CapytaineDataset ds;
-    ds.file = file.name();
-    ds.format = file.formatName();
-    ds.version = file.globalText("capytaine_version").value_or("");
-    Reader r(file);
-
-    // DOFs: rows are influenced_dof, columns radiating_dof; the same DOFs in both, possibly in other orders.
+// DOFs: rows are influenced_dof, columns radiating_dof; the same DOFs in both, possibly in other orders. Returns
+// each radiating entry's position among ds.dofNames.
+std::vector<std::size_t> readDofs(Reader& r, const NetcdfFile& file, CapytaineDataset& ds) {
     ds.dofNames = r.strings("influenced_dof", "the DOF names of the dataset's force rows (Capytaine's influenced_dof)");
     const std::vector<std::string> radiating =
         r.strings("radiating_dof", "the DOF names of the dataset's motion columns (Capytaine's radiating_dof)");
@@ -204,8 +199,11 @@ CapytaineDataset readCapytaineDataset(const NetcdfFile& file) {
     for (const std::string& d : ds.dofNames) r.labels["influenced_dof"].push_back("influenced_dof = " + quoteInput(d));
     for (const std::string& d : radiating) r.labels["radiating_dof"].push_back("radiating_dof = " + quoteInput(d));
 
-    // The frequency dimension: whatever added_mass has besides the two DOF dimensions.
-    const NcVariable& am = r.require("added_mass", "Capytaine's added mass (a radiation dataset)");
+    return column;
+}
+
+// The frequency dimension: whatever added_mass has besides the two DOF dimensions.
+std::string frequencyDimension(const NetcdfFile& file, const NcVariable& am) {
     std::vector<std::string> other;
     for (const NcDimension& d : am.dims)
         if (d.name != "influenced_dof" && d.name != "radiating_dof") other.push_back(d.name);
@@ -214,10 +212,11 @@ CapytaineDataset readCapytaineDataset(const NetcdfFile& file) {
         file.fail("added_mass", "found dimensions " + am.dimsText() +
                                     ", expected (omega, influenced_dof, radiating_dof) in any order, with omega or "
                                     "period, freq, wavenumber or wavelength as the frequency dimension");
-    ds.frequencyDimension = other[0];
-    const std::string& fdim = ds.frequencyDimension;
+    return other[0];
+}
 
-    // omega: the variable omega along the frequency dimension, or 2 pi / period, or 2 pi freq.
+// omega: the variable omega along the frequency dimension, or 2 pi / period, or 2 pi freq.
+std::vector<double> readOmega(Reader& r, const NetcdfFile& file, CapytaineDataset& ds, const std::string& fdim) {
     std::vector<double> omega;
     r.allowInfinite = true;
     if (const NcVariable* w = r.find("omega"); w && w->dims.size() == 1 && w->dims[0].name == fdim) {
@@ -231,10 +230,27 @@ CapytaineDataset readCapytaineDataset(const NetcdfFile& file) {
         file.fail("omega", "found no variable omega along the frequency dimension " + fdim +
                                ", expected omega (rad/s) to go with " + fdim);
     }
-    // Keep the finite frequencies (Capytaine's omega = inf gives the infinite-frequency limit, which oFreq does
-    // not use), sorted increasing.
+    return omega;
+}
+
+// The file's frequency rows that the dataset keeps.
+struct FrequencyRows {
+    std::vector<std::size_t> keep;      // file index of each sorted frequency
+    std::vector<std::size_t> infinite;  // omega = inf, at most one
+    std::size_t inFile = 0;
+};
+
+// Keep the finite frequencies (Capytaine's omega = inf gives the infinite-frequency limit, which oFreq does
+// not use), sorted increasing.
+FrequencyRows readFrequencies(Reader& r, const NetcdfFile& file, CapytaineDataset& ds) {
+    const std::string& fdim = ds.frequencyDimension;
+    r.allowInfinite = true;
+    const std::vector<double> omega = readOmega(r, file, ds, fdim);
+    FrequencyRows rows;
+    std::vector<std::size_t>& fKeep = rows.keep;
+    std::vector<std::size_t>& infiniteIndex = rows.infinite;
     std::vector<double> finite;
-    std::vector<std::size_t> finiteIndex, infiniteIndex;
+    std::vector<std::size_t> finiteIndex;
     for (std::size_t k = 0; k < omega.size(); ++k) {
         if (std::isnan(omega[k]) || omega[k] < 0)
             file.fail(fdim == "omega" ? "omega" : fdim,
@@ -254,7 +270,6 @@ CapytaineDataset readCapytaineDataset(const NetcdfFile& file) {
     r.skipDimension = fdim;
     if (finite.empty()) file.fail("omega", "found no finite frequency, expected at least one");
     const std::vector<std::size_t> fOrder = increasingOrder(finite, {file.name(), 0, 0, "omega"}, "the frequency");
-    std::vector<std::size_t> fKeep;  // file index of each sorted frequency
     for (std::size_t k : fOrder) {
         fKeep.push_back(finiteIndex[k]);
         ds.omega.push_back(finite[k]);
@@ -266,9 +281,18 @@ CapytaineDataset readCapytaineDataset(const NetcdfFile& file) {
         for (double x : omega) l.push_back("omega = " + formatNumber(x, 10) + " rad/s");
         r.labels[fdim] = l;
     }
-    const std::size_t nfFile = omega.size();
+    rows.inFile = omega.size();
 
-    // Added mass and damping: (frequency, influenced, radiating) -> one N x N matrix per frequency.
+    return rows;
+}
+
+// Added mass and damping: (frequency, influenced, radiating) -> one N x N matrix per frequency.
+void readRadiation(Reader& r, const NetcdfFile& file, CapytaineDataset& ds, const NcVariable& am,
+                   const std::vector<std::size_t>& column, const FrequencyRows& rows) {
+    const std::string& fdim = ds.frequencyDimension;
+    const std::size_t n = ds.dofNames.size();
+    const std::vector<std::size_t>& fKeep = rows.keep;
+    const std::vector<std::size_t>& infiniteIndex = rows.infinite;
     if (infiniteIndex.size() > 1)
         file.fail(fdim,
                   "found " + std::to_string(infiniteIndex.size()) + " infinite frequencies, expected at most one");
@@ -297,8 +321,10 @@ CapytaineDataset readCapytaineDataset(const NetcdfFile& file) {
         }
     }
     ds.damping = matrices(r.require("radiation_damping", "Capytaine's radiation damping"), nullptr);
+}
 
-    // Complex parts: the labels of the complex dimension say which is re (absent: re first, as Capytaine writes).
+// Complex parts: the labels of the complex dimension say which is re (absent: re first, as Capytaine writes).
+int complexReIndex(Reader& r, const NetcdfFile& file, CapytaineDataset& ds) {
     int reIndex = 0;
     if (const NcVariable* c = r.find(complexDim)) {
         const std::vector<std::string> parts = file.strings(*c);
@@ -310,9 +336,19 @@ CapytaineDataset readCapytaineDataset(const NetcdfFile& file) {
         ds.notes.push_back("complex: no labels in the file; taken as (re, im)");
     }
 
-    // Wave directions: a dimension, or a scalar for a dataset with one direction squeezed out.
+    return reIndex;
+}
+
+struct Directions {
+    std::vector<std::size_t> order;  // the file's directions in increasing order
+    bool axis = true;                // a dimension (else a scalar: one direction squeezed out)
+};
+
+// Wave directions: a dimension, or a scalar for a dataset with one direction squeezed out.
+Directions readDirections(Reader& r, const NetcdfFile& file, CapytaineDataset& ds) {
+    Directions out;
+    bool& directionAxis = out.axis;
     const NcVariable& wd = r.require("wave_direction", "the wave directions (rad) of the excitation");
-    bool directionAxis = true;
     std::vector<double> directions;
     if (wd.dims.size() == 1 && wd.dims[0].name == "wave_direction") {
         directions = r.real(wd, {"wave_direction"}, "(wave_direction)").data;
@@ -322,7 +358,7 @@ CapytaineDataset readCapytaineDataset(const NetcdfFile& file) {
     } else {
         file.fail("wave_direction", "found dimensions " + wd.dimsText() + ", expected (wave_direction)");
     }
-    const std::vector<std::size_t> dOrder =
+    const std::vector<std::size_t> dOrder = out.order =
         increasingOrder(directions, {file.name(), 0, 0, "wave_direction"}, "the wave direction");
     for (std::size_t k : dOrder) ds.waveDirection.push_back(directions[k]);
     if (!std::is_sorted(dOrder.begin(), dOrder.end()))
@@ -333,7 +369,17 @@ CapytaineDataset readCapytaineDataset(const NetcdfFile& file) {
         r.labels["wave_direction"] = l;
     }
 
-    // Excitation: excitation_force, or the sum of its two parts (what Capytaine's excitation_force is).
+    return out;
+}
+
+// Excitation: excitation_force, or the sum of its two parts (what Capytaine's excitation_force is).
+void readExcitation(Reader& r, const NetcdfFile& file, CapytaineDataset& ds, const Directions& directions,
+                    const FrequencyRows& rows, int reIndex) {
+    const std::string& fdim = ds.frequencyDimension;
+    const std::size_t n = ds.dofNames.size(), nfFile = rows.inFile;
+    const bool directionAxis = directions.axis;
+    const std::vector<std::size_t>& dOrder = directions.order;
+    const std::vector<std::size_t>& fKeep = rows.keep;
     std::vector<std::string> excitationOrder{fdim, "influenced_dof"};
     if (directionAxis) excitationOrder.insert(excitationOrder.begin(), "wave_direction");
     const std::string excitationExpected =
@@ -367,7 +413,11 @@ CapytaineDataset readCapytaineDataset(const NetcdfFile& file) {
                     ex.data[(dk * nfFile + fKeep[k]) * n + i];
         ds.excitation.push_back(std::move(e));
     }
+}
 
+// Hydrostatics, inertia, the points and the environment, where present.
+void readStatics(Reader& r, const NetcdfFile& file, CapytaineDataset& ds, const std::vector<std::size_t>& column) {
+    const std::size_t n = ds.dofNames.size();
     // Hydrostatics and inertia, if present: (influenced, radiating).
     auto square = [&](const char* name) -> std::optional<MatrixX> {
         const NcVariable* v = r.find(name);
@@ -401,7 +451,25 @@ CapytaineDataset readCapytaineDataset(const NetcdfFile& file) {
                                        " m/s, expected 0 (oFreq has no forward-speed or encounter-frequency terms)");
     if (file.find("encounter_omega"))
         file.fail("encounter_omega", "found encounter frequencies, expected a dataset without forward speed");
+}
 
+}  // namespace
+
+CapytaineDataset readCapytaineDataset(const NetcdfFile& file) {
+    CapytaineDataset ds;
+    ds.file = file.name();
+    ds.format = file.formatName();
+    ds.version = file.globalText("capytaine_version").value_or("");
+    Reader r(file);
+    const std::vector<std::size_t> column = readDofs(r, file, ds);
+    const NcVariable& am = r.require("added_mass", "Capytaine's added mass (a radiation dataset)");
+    ds.frequencyDimension = frequencyDimension(file, am);
+    const FrequencyRows rows = readFrequencies(r, file, ds);
+    readRadiation(r, file, ds, am, column, rows);
+    const int reIndex = complexReIndex(r, file, ds);
+    const Directions directions = readDirections(r, file, ds);
+    readExcitation(r, file, ds, directions, rows, reIndex);
+    readStatics(r, file, ds, column);
     for (const NcVariable& v : file.variables()) (r.used(v.name) ? ds.read : ds.ignored).push_back(v.name);
     return ds;
 }
