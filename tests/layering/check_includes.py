@@ -57,6 +57,7 @@ TARGETS = {
     "aqwaToOFreq": "apps/aqwaToOFreq",
 }
 LINK = re.compile(r"target_link_libraries\s*\(([^)]*)\)")
+IMPORTER = re.compile(r"^\s*ofreq_importer\s*\(([^)]*)\)", re.M)
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"]+)"')
 
 
@@ -121,8 +122,14 @@ def link_violations(top):
             continue
         with open(path, encoding="utf-8") as f:
             text = re.sub(r"#[^\n]*", "", f.read())
-        for m in LINK.finditer(text):
-            words = m.group(1).split()
+        # ofreq_importer(APP LIBRARY SOURCES...) (top CMakeLists.txt): LIBRARY links PUBLIC ofreqImport, and APP
+        # links LIBRARY.
+        calls = [f"{w[1]} PUBLIC ofreqImport" for w in (c.group(1).split() for c in IMPORTER.finditer(text))
+                 if len(w) >= 2]
+        calls += [f"{w[0]} PRIVATE {w[1]}" for w in (c.group(1).split() for c in IMPORTER.finditer(text))
+                  if len(w) >= 2]
+        for m in [*LINK.finditer(text), *calls]:
+            words = (m if isinstance(m, str) else m.group(1)).split()
             if not words or words[0] not in TARGETS:
                 continue
             target, scope = words[0], "PRIVATE"

@@ -7,7 +7,7 @@
 #include "core/CrossProduct.hpp"
 #include "core/NumberFormat.hpp"
 
-namespace ofreq::wamit {
+namespace ofreq::import::wamit {
 
 namespace {
 
@@ -169,4 +169,4 @@ MassProperties massPropertiesFromForceControl(const import::TextFile& f, const F
     return out;
 }
 
-}  // namespace ofreq::wamit
+}  // namespace ofreq::import::wamit
