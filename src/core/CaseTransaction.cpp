@@ -8,7 +8,9 @@
 #include <cerrno>
 #include <charconv>
 #include <csignal>
+#include <cstdio>
 #include <cstring>
+#include <iostream>
 #include <set>
 #include <stdexcept>
 
@@ -400,10 +402,17 @@ struct StopSignals {
     StopSignals& operator=(const StopSignals&) = delete;
 };
 
-// Ends the process by the signal it was sent (its exit status 128 + the signal, as a shell shows it).
-[[noreturn]] void dieOfSignal(int sig, const WriteLog& log, const std::string& state) {
+SignalCleanup signalCleanup = nullptr;
+void* signalCleanupContext = nullptr;
+
+// Ends the process by the signal it was sent (its exit status 128 + the signal, as a shell shows it), after the
+// writer's cleanup when the case is as it was, and with the log flushed (a log redirected to a file is buffered).
+[[noreturn]] void dieOfSignal(int sig, const WriteLog& log, const std::string& state, bool caseUnchanged) {
     log(std::string("stopped by signal ") + std::to_string(sig) + " (" + ::strsignal(sig) +
         ") while writing: " + state);
+    if (caseUnchanged && signalCleanup) signalCleanup(signalCleanupContext);
+    std::cout.flush();
+    std::fflush(nullptr);
     std::signal(sig, SIG_DFL);
     std::raise(sig);
     ::_exit(128 + sig);
@@ -480,7 +489,7 @@ void CaseTransaction::commit(const std::vector<OutputTarget>& targets, const std
         movePath(staging / "journal", journalPath, j.staging + "/journal", caseJournalName);
     } catch (const std::exception& e) {
         removeTree(staging);
-        if (pendingSignal != 0) dieOfSignal(pendingSignal, log_, "removed the staging folder, the case is as it was");
+        if (pendingSignal != 0) dieOfSignal(pendingSignal, log_, "removed the staging folder, the case is as it was", true);
         throw std::runtime_error(std::string(e.what()) + " (the case is as it was)");
     }
     try {
@@ -503,7 +512,12 @@ void CaseTransaction::commit(const std::vector<OutputTarget>& targets, const std
     } catch (const std::exception& e) {
         log_(std::string("warning: the write is complete, but ") + e.what() + ": the next run tidies the case");
     }
-    if (pendingSignal != 0) dieOfSignal(pendingSignal, log_, "the write had been committed and is complete");
+    if (pendingSignal != 0) dieOfSignal(pendingSignal, log_, "the write had been committed and is complete", false);
+}
+
+void setSignalCleanup(SignalCleanup cleanup, void* context) {
+    signalCleanup = cleanup;
+    signalCleanupContext = context;
 }
 
 void checkInsideCase(const fs::path& caseDir, const std::vector<std::string>& paths) {

@@ -34,6 +34,12 @@ struct OutputTarget {
     std::vector<OutputFile> files;
 };
 
+// What the process must undo when a signal ends it during a write that left the case as it was (an importer
+// removes the case folder it created). At most one; set and cleared by the writer that needs it; runs in normal
+// context (the signal is acted on after the write step it interrupted), then the process dies of the signal.
+using SignalCleanup = void (*)(void* context);
+void setSignalCleanup(SignalCleanup cleanup, void* context);
+
 // A write of the case: takes its lock (or refuses, "the case is being written by process N") and recovers what a
 // dead writer left (logged); commit() then writes.
 class CaseTransaction {

@@ -1,11 +1,18 @@
 #include "importers/ImporterMain.hpp"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <iostream>
 #include <new>
 
+#include "core/CaseLock.hpp"
+#include "core/CaseTransaction.hpp"
 #include "core/Errors.hpp"
 #include "core/Names.hpp"
 #include "core/Text.hpp"
@@ -21,19 +28,31 @@ namespace {
 }
 
 // The words of a list option: '(' ')' ',' and blanks separate them.
-std::vector<std::string> listWords(const std::string& text) {
+// An option value's tokens: '(' and ')' each on their own, and the words between blanks and parentheses.
+std::vector<std::string> listTokens(const std::string& text) {
     std::vector<std::string> out;
     std::string cur;
     for (char c : text) {
-        if (c == '(' || c == ')' || c == ',' || std::isspace(static_cast<unsigned char>(c))) {
+        if (c == '(' || c == ')' || std::isspace(static_cast<unsigned char>(c))) {
             if (!cur.empty()) out.push_back(cur);
             cur.clear();
+            if (c == '(' || c == ')') out.emplace_back(1, c);
         } else {
             cur += c;
         }
     }
     if (!cur.empty()) out.push_back(cur);
     return out;
+}
+
+// Whether a token is meant as a number (a body name starts with a letter or '_', core/Names): what starts like
+// one, and nan and inf, which are then refused as not finite rather than taken for a body's name.
+bool looksNumeric(const std::string& t) {
+    if (t.empty()) return false;
+    if (std::isdigit(static_cast<unsigned char>(t[0])) || t[0] == '+' || t[0] == '-' || t[0] == '.') return true;
+    std::string lower;
+    for (char c : t) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return lower == "nan" || lower == "inf" || lower == "infinity";
 }
 
 bool finiteNumber(const std::string& s, double& v) {
@@ -92,30 +111,73 @@ bool isShared(const ImporterSpec& spec, const std::string& a) {
     return a == "-case" || a == "-symmetry" || takes(spec, a == "-referencePoints" ? "-referencePoint" : a);
 }
 
-// Creates the missing folders of the case (mkdir -p) and, unless kept, removes what it created: a failed
-// import leaves no folder behind.
+// Creates the missing folders of the case (mkdir -p, one level at a time) and, unless kept, removes exactly the
+// folders this process made: a failed or interrupted import leaves no folder behind. A folder another process made
+// in the meantime (mkdir found it there) is never this process's to remove; the case folder goes only while this
+// process holds its lock and it holds nothing but the lock file, so that a concurrent writer's work is never
+// removed (it holds the lock, or its files are there).
 class CreatedCase {
 public:
     explicit CreatedCase(const fs::path& caseDir) {
-        std::error_code ec;
-        for (fs::path p = caseDir; !p.empty() && !fs::exists(fs::symlink_status(p, ec)); p = p.parent_path()) {
-            top_ = p;
-            if (p == p.parent_path()) break;
+        fs::path p, last;
+        for (const fs::path& part : caseDir) {
+            p /= part;
+            if (part.empty() || part == "." || part == ".." || part == "/") continue;
+            last = p;
+            if (::mkdir(p.c_str(), 0777) == 0) {
+                created_.push_back(p);
+                continue;
+            }
+            const int err = errno;
+            std::error_code ec;
+            if (err == EEXIST && fs::is_directory(p, ec)) continue;
+            const std::string why = err == EEXIST ? "it is not a folder" : std::strerror(err);
+            removeCreated();
+            throw std::runtime_error("cannot create the case folder " + quoteInput(p.string()) + ": " + why);
         }
-        fs::create_directories(caseDir, ec);
-        if (ec) throw std::runtime_error("cannot create the case folder " + caseDir.string() + ": " + ec.message());
+        caseCreated_ = !created_.empty() && created_.back() == last;
+        setSignalCleanup(&CreatedCase::cleanup, this);
     }
     CreatedCase(const CreatedCase&) = delete;
     CreatedCase& operator=(const CreatedCase&) = delete;
     ~CreatedCase() {
-        std::error_code ec;
-        if (!kept_ && !top_.empty()) fs::remove_all(top_, ec);
+        setSignalCleanup(nullptr, nullptr);
+        if (!kept_) removeCreated();
     }
-    bool created() const { return !top_.empty(); }
+    bool created() const { return !created_.empty(); }
     void keep() { kept_ = true; }
 
 private:
-    fs::path top_;  // the outermost folder it created; empty: the case was there
+    static void cleanup(void* self) { static_cast<CreatedCase*>(self)->removeCreated(); }
+    static bool onlyLockFile(const fs::path& dir) {
+        std::error_code ec;
+        bool lock = false;
+        for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+            if (e.path().filename() != caseLockName) return false;
+            lock = true;
+        }
+        return lock && !ec;
+    }
+    void removeCreated() noexcept {
+        if (created_.empty()) return;
+        try {
+            // An empty case folder goes by rmdir alone (which fails if anything appears in it meanwhile); one that
+            // holds the lock file only goes while this process holds that lock.
+            const fs::path& caseDir = created_.back();
+            if (caseCreated_ && onlyLockFile(caseDir)) {
+                const CaseLock lock(caseDir);  // throws when another process writes the case: it is theirs now
+                if (!onlyLockFile(caseDir)) return;
+                ::unlink((caseDir / caseLockName).c_str());
+            }
+        } catch (...) {
+            return;
+        }
+        for (auto p = created_.rbegin(); p != created_.rend(); ++p)
+            if (::rmdir(p->c_str()) != 0) break;  // not empty: someone else's now
+        created_.clear();
+    }
+    std::vector<fs::path> created_;  // the folders this process made, outermost first
+    bool caseCreated_ = false;       // the case folder itself among them
     bool kept_ = false;
 };
 
@@ -178,7 +240,12 @@ double parsePositiveOption(const std::string& option, const std::string& text) {
 }
 
 std::vector<std::string> parseNameList(const std::string& text, const std::string& option) {
-    const std::vector<std::string> names = listWords(text);
+    std::vector<std::string> names = listTokens(text);
+    if (!names.empty() && names.front() == "(" && names.back() == ")")
+        names = std::vector<std::string>(names.begin() + 1, names.end() - 1);
+    for (const std::string& n : names)
+        if (n == "(" || n == ")")
+            optionError(option, "found '" + quoteInput(text) + "', expected a list of names '(a b ...)'");
     if (names.empty()) optionError(option, "found an empty list, expected at least one name '(a b ...)'");
     for (std::size_t i = 0; i < names.size(); ++i) {
         // The one name rule of every importer (core/Names): a body name becomes constant/hydroData/<name> and a
@@ -191,25 +258,43 @@ std::vector<std::string> parseNameList(const std::string& text, const std::strin
     return names;
 }
 
+// '((x y z) ...)' (the bodies in order), '(x y z)' or 'x y z' (one point), or 'NAME (x y z)' / 'NAME x y z'.
 std::vector<ReferencePoint> parsePointList(const std::string& text, const std::string& option) {
-    std::vector<std::string> w = listWords(text);
-    std::string name;
-    double v = 0;
-    if (!w.empty() && !finiteNumber(w.front(), v)) {
-        name = w.front();
-        w.erase(w.begin());
-    }
-    std::vector<ReferencePoint> out;
-    for (std::size_t k = 0; k + 2 < w.size() && w.size() % 3 == 0; k += 3) {
-        ReferencePoint p{name, Vector3::Zero()};
-        for (int c = 0; c < 3; ++c)
-            if (!finiteNumber(w[k + c], p.point[c]))
-                optionError(option, "found '" + quoteInput(w[k + c]) + "', expected a finite number (m)");
-        out.push_back(p);
-    }
-    if (out.empty() || (!name.empty() && out.size() != 1))
-        optionError(option, "found " + std::to_string(w.size()) + " numbers in '" + quoteInput(text) +
+    const std::vector<std::string> t = listTokens(text);
+    const auto bad = [&]() {
+        std::size_t numbers = 0;
+        for (const std::string& w : t) numbers += w != "(" && w != ")" && looksNumeric(w);
+        optionError(option, "found " + std::to_string(numbers) + " numbers in '" + quoteInput(text) +
                                 "', expected x y z per body: '((x y z) ...)', '(x y z)' or 'NAME (x y z)' (m)");
+    };
+    std::size_t k = 0;
+    const auto number = [&]() {
+        double v = 0;
+        if (k >= t.size() || t[k] == "(" || t[k] == ")") bad();
+        if (!finiteNumber(t[k], v))
+            optionError(option, "found '" + quoteInput(t[k]) + "', expected a finite number (m)");
+        ++k;
+        return v;
+    };
+    const auto point = [&](bool parenthesised) {
+        if (parenthesised && (k >= t.size() || t[k++] != "(")) bad();
+        Vector3 p;
+        for (int c = 0; c < 3; ++c) p[c] = number();
+        if (parenthesised && (k >= t.size() || t[k++] != ")")) bad();
+        return p;
+    };
+    std::vector<ReferencePoint> out;
+    std::string name;
+    if (!t.empty() && t[0] != "(" && !looksNumeric(t[0])) name = t[k++];
+    if (!name.empty() || t.size() == 3 || (t.size() == 5 && t[0] == "(")) {  // one point
+        out.push_back({name, point(k < t.size() && t[k] == "(")});
+    } else {
+        if (t.size() < 2 || t.front() != "(" || t.back() != ")") bad();
+        for (k = 1; k + 1 < t.size();) out.push_back({"", point(true)});
+        if (out.empty() || k + 1 != t.size()) bad();  // the outer ')' is the last token, after whole points
+        k = t.size();
+    }
+    if (k != t.size()) bad();
     return out;
 }
 
@@ -223,15 +308,21 @@ void setInput(ImporterCommandLine& cl, const ImporterSpec& spec, const std::stri
     if (!cl.request.input.empty())
         optionError("", "found a second " + spec.inputName + " '" + quoteInput(a) + "' after '" +
                             quoteInput(cl.request.input) + "', expected one");
+    // The path is written into the case files (the header comment, the hydroData metadata strings): a control
+    // character or a quote in it would break them (review of issue 8).
+    for (char c : a)
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f || c == '"' || c == '\\')
+            optionError("", "found the " + spec.inputName + " '" + quoteInput(a) +
+                                "' with a control character, a quote or a backslash, expected a path without them "
+                                "(it is written into the case files)");
     cl.request.input = a;
 }
 
 // 'NAME (x y z)' is given once per body; every other option once (a repeat was silently last-wins).
 void seenOnce(OptionsGivenOnce& once, const std::string& a, const std::string& value) {
     if (a != "-referencePoint" && a != "-referencePoints") return once.seen(a, value);
-    double v = 0;
-    const std::vector<std::string> w = listWords(value);
-    if (w.empty() || finiteNumber(w.front(), v)) once.seen("-referencePoint", value, a);
+    const std::vector<std::string> t = listTokens(value);
+    if (t.empty() || t.front() == "(" || looksNumeric(t.front())) once.seen("-referencePoint", value, a);
 }
 
 }  // namespace

@@ -7,13 +7,17 @@ For each importer (WAMIT, NEMOH, AQWA, Capytaine), on its test run:
     system's path limit, which even root cannot write) leaves no folder behind: one message, exit status 1;
   - a write that fails in an existing case (a file where constant/hydroData must be a folder) leaves the case
     exactly as it was, every path and every byte;
-  - a -case that is a file is refused before anything is read.
+  - a -case that is a file is refused before anything is read;
+  - a case folder that cannot be made leaves none of the parents it made, a failed write into 'A/../B' removes
+    A and B, and a folder of the path that was there is never removed (review of issue 8);
+  - SIGTERM during the write into a created case: the folder is gone and the log, redirected, says so.
 On the base commit, WAMIT, NEMOH and AQWA refused a missing case and capytaineToOFreq left the folders it made
 behind when its write failed.
 """
 import argparse
 import os
 import shutil
+import signal
 import subprocess
 import sys
 
@@ -50,6 +54,40 @@ def long_case():
     return os.path.join(*parts)
 
 
+def signal_during_write(tool, exe, inputs, base):
+    """SIGTERM while the import is written into a case it created: the process ends by the signal, the folder it
+    created is gone, and the log (redirected to a file, as Allrun scripts do) says so. The write is short, so an
+    attempt counts only when the signal came during it (a staging folder was seen, and no finished case)."""
+    counted = 0
+    for k in range(40):
+        case = os.path.join(base, "sig%d" % k, "case")
+        with open(os.path.join(base, "sig%d.log" % k), "w") as log:
+            p = subprocess.Popen([exe, "-case", case] + inputs, cwd=base, stdout=log, stderr=subprocess.STDOUT)
+            full = os.path.join(base, case)
+            while p.poll() is None:
+                try:
+                    if any(n.startswith(".oFreq-staging-") for n in os.listdir(full)):
+                        break
+                except OSError:
+                    pass
+            if p.poll() is None:
+                p.send_signal(signal.SIGTERM)
+            code = p.wait(timeout=120)
+        if code != -signal.SIGTERM:
+            continue  # it had finished (or ended otherwise) before the signal: not counted
+        with open(os.path.join(base, "sig%d.log" % k)) as f:
+            text = f.read()
+        if "the write had been committed" in text:
+            continue  # the signal came after the commit: the case is complete and stays
+        counted += 1
+        check(f"{tool}: SIGTERM during the write into a created case leaves no folder ({k})",
+              not os.path.exists(os.path.join(base, "sig%d" % k)) and "stopped by signal 15" in text,
+              text[-400:] + " / " + str(os.path.exists(os.path.join(base, "sig%d" % k))))
+        if counted >= 3:
+            break
+    check(f"{tool}: SIGTERM came during the write at least once in 40 attempts", counted > 0)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--bin", required=True, help="the folder of the importers")
@@ -77,6 +115,31 @@ def main():
         check(f"{tool}: a write that fails in the folder it created leaves no folder",
               one_error(p, tool) and "writing the imported case failed" in p.stderr
               and not os.path.exists(os.path.join(base, "long")), p.stderr[:300])
+
+        # Found by the review of issue 8's importerMain: a folder creation that failed part-way left the parents
+        # it had made, and a '..' in the path made the removal miss the folders it had made.
+        p = run(exe, os.path.join("newdir", "sub", "x" * 300), inputs, base)
+        check(f"{tool}: a case folder that cannot be made leaves none of the parents it made",
+              one_error(p, tool) and "cannot create the case folder" in p.stderr
+              and not os.path.exists(os.path.join(base, "newdir")), p.stderr[:300])
+        p = run(exe, os.path.join("dotA", "..", long_case()), inputs, base)
+        check(f"{tool}: a failed write into 'A/../B' removes the folders it made, A and B",
+              one_error(p, tool) and not os.path.exists(os.path.join(base, "dotA"))
+              and not os.path.exists(os.path.join(base, "long")), p.stderr[:300])
+        # A folder of the path that was there (another process's, or the user's) is never removed.
+        os.makedirs(os.path.join(base, "theirs"))
+        p = run(exe, os.path.join("theirs", long_case()), inputs, base)
+        check(f"{tool}: a failed write keeps the folders of the path it did not make",
+              one_error(p, tool) and os.path.isdir(os.path.join(base, "theirs"))
+              and os.listdir(os.path.join(base, "theirs")) == [], p.stderr[:300])
+        signal_during_write(tool, exe, inputs, base)
+        # The input's path is written into the case files: a newline or a quote in it is refused (review of issue 8:
+        # a newline put raw lines into constant/bodies).
+        for what, bad in (("a newline", "inj\nFoamFile { bogus 1; }\nx"), ("a quote", 'a"b')):
+            p = run(exe, "injected", [bad], base)
+            check(f"{tool}: an input path with {what} is refused",
+                  one_error(p, tool) and "with a control character, a quote or a backslash" in p.stderr
+                  and not os.path.exists(os.path.join(base, "injected")), p.stderr[:300])
 
         case = os.path.join(base, "case")
         ir.fresh_case(case)
