@@ -88,11 +88,16 @@ add_library(ofreqPost STATIC src/postprocessing/Points.cpp src/postprocessing/Fo
 target_link_libraries(ofreqPost PUBLIC ofreqAssembly ofreqWaves)
 
 add_library(ofreqWriters STATIC src/writers/TimeName.cpp
-  src/writers/ResponseWriter.cpp src/writers/CaseOutput.cpp src/writers/PostWriters.cpp)
+  src/writers/ResponseWriter.cpp src/writers/CaseOutput.cpp src/writers/PostWriters.cpp src/writers/FiniteCheck.cpp)
 target_link_libraries(ofreqWriters PUBLIC ofreqPost)
 
+# The outputs as function objects (read, execute, write), selected by controlDict's outputs.
+add_library(ofreqFunctionObjects STATIC src/functionObjects/FunctionObjects.cpp
+  src/functionObjects/ResponsesFunction.cpp src/functionObjects/PointsFunction.cpp)
+target_link_libraries(ofreqFunctionObjects PUBLIC ofreqWriters)
+
 add_executable(oFreq src/apps/oFreq/oFreq.cpp)
-target_link_libraries(oFreq PRIVATE ofreqSolver ofreqWriters)
+target_link_libraries(oFreq PRIVATE ofreqSolver ofreqFunctionObjects)
 
 add_executable(oFreqDiff src/apps/oFreqDiff/oFreqDiff.cpp src/apps/oFreqDiff/ResponseSet.cpp)
 target_link_libraries(oFreqDiff PRIVATE ofreqDictionary)

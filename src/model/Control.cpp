@@ -94,41 +94,22 @@ std::vector<double> readDirections(const dict::Entry& e, Log& log) {
     return v;
 }
 
-// outputs (...): the response quantities, in order; the other outputs switch c.extra on. Where each name was
-// read goes to c.outputsWhere.
+// outputs (...): the response quantities, in order; every name is recorded in c.outputsWhere with where it was
+// read, and a name that is not a quantity is left to the table of function objects (functionObjects/), which
+// knows the other outputs.
 std::vector<Quantity> readOutputs(const dict::Entry& e, Control& c, Log& log) {
-    static const std::pair<const char*, bool OutputSwitches::*> switches[] = {
-        {"points", &OutputSwitches::points},
-        {"forces", &OutputSwitches::forces},
-        {"naturalFrequencies", &OutputSwitches::naturalFrequencies},
-        {"power", &OutputSwitches::power},
-        {"statistics", &OutputSwitches::statistics}};
     std::vector<Quantity> quantities;
     dict::ValueReader r(e);
     r.open("the list of outputs");
-    std::vector<std::string> seen;
     while (!r.closeIfNext()) {
         const dict::Token& t = r.peek();
         const std::string w(r.word("an output name"));
-        for (const std::string& o : seen)
-            if (o == w) r.fail(t, "found the output " + w + " twice, expected each once");
-        seen.push_back(w);
+        if (c.has(w)) r.fail(t, "found the output " + w + " twice, expected each once");
         c.outputsWhere.emplace_back(w, SourceLocation{e.location().file, t.line, t.line, r.pathOf(t)});
-        const auto other =
-            std::find_if(std::begin(switches), std::end(switches), [&](const auto& o) { return w == o.first; });
-        if (other != std::end(switches)) {
-            c.extra.*other->second = true;
-            continue;
-        }
-        const std::optional<Quantity> q = Quantity::parse(w);
-        if (!q)
-            r.fail(t, "found the unknown output '" + w +
-                          "', expected motion, velocity, acceleration, derivative<N> "
-                          "(N = 3 to 99), points, forces, power, statistics or naturalFrequencies");
-        quantities.push_back(*q);
+        if (const std::optional<Quantity> q = Quantity::parse(w)) quantities.push_back(*q);
     }
     r.finish();
-    if (seen.empty()) throw InputError(e.location(), "found an empty list, expected at least one output");
+    if (c.outputsWhere.empty()) throw InputError(e.location(), "found an empty list, expected at least one output");
     if (quantities.empty()) {
         quantities = {Quantity::motion};
         log.note("controlDict: outputs names no response quantity, writing motion as well");
@@ -137,6 +118,12 @@ std::vector<Quantity> readOutputs(const dict::Entry& e, Control& c, Log& log) {
 }
 
 }  // namespace
+
+bool Control::has(std::string_view name) const {
+    for (const auto& entry : outputsWhere)
+        if (entry.first == name) return true;
+    return false;
+}
 
 SourceLocation Control::outputLocation(std::string_view name) const {
     for (const auto& [output, where] : outputsWhere)

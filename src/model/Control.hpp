@@ -11,15 +11,6 @@
 
 namespace ofreq {
 
-// The outputs of controlDict that are not response quantities.
-struct OutputSwitches {
-    bool points = false;              // constant/points: motions of points on the bodies
-    bool forces = false;              // the forces on each body by category
-    bool naturalFrequencies = false;  // natural frequencies and modes of the coupled system
-    bool power = false;               // constant/power: absorbed power of named user forces
-    bool statistics = false;          // constant/waves: response spectra and statistics per sea state
-};
-
 struct Control {
     std::vector<double> frequencies;  // rad/s, each >= 0, distinct, in the order given
     SourceLocation frequenciesAt;     // the frequencies entry, for messages
@@ -30,13 +21,15 @@ struct Control {
     bool frequenciesFromDatabase = false;
     bool directionsFromDatabase = false;
     std::vector<Quantity> outputs;    // response quantities, in the order given
-    OutputSwitches extra;
     int writePrecision = 10;          // significant digits
     // Where each name of `outputs` was read (file, line, outputs[i]), for messages about what it needs.
     std::vector<std::pair<std::string, SourceLocation>> outputsWhere;
 
     // Where output `name` was read; the outputs entry (or the file) when it was not listed.
     SourceLocation outputLocation(std::string_view name) const;
+    // Whether `outputs` lists `name`. The names that are not response quantities are the function objects'
+    // (functionObjects/FunctionObjects.cpp checks them against its table).
+    bool has(std::string_view name) const;
 };
 
 // Reads system/controlDict. `log` receives one note for every default taken and a warning for what looks wrong

@@ -76,28 +76,6 @@ bool numberName(const std::string& n) {
 
 }  // namespace
 
-std::vector<OutputTarget> responseTargets(const CaseModel& model, const RunResults& results,
-                                          const std::vector<std::string>& folderNames) {
-    std::vector<OutputTarget> targets;
-    for (std::size_t f = 0; f < folderNames.size(); ++f) {
-        OutputTarget t{folderNames[f], {}};
-        for (Quantity q : model.control.outputs)
-            t.files.push_back({q.name(), [&model, &results, f, q, name = folderNames[f]] {
-                                   return responseFile(model, results, f, q, name);
-                               }});
-        targets.push_back(std::move(t));
-    }
-    for (Quantity q : model.control.outputs) {
-        OutputTarget t{"postProcessing/" + q.name(), {}};
-        for (std::size_t b = 0; b < model.bodies.size(); ++b)
-            t.files.push_back({model.bodies[b].name + ".dat", [&model, &results, b, q] {
-                                   return responseTable(model, results, b, q);
-                               }});
-        targets.push_back(std::move(t));
-    }
-    return targets;
-}
-
 std::vector<std::string> staleOutputs(const fs::path& caseDir, const std::vector<OutputTarget>& targets) {
     std::set<std::string> written;
     for (const OutputTarget& t : targets) written.insert(t.path);
@@ -208,10 +186,6 @@ void checkOutputFits(const CaseModel& model, std::size_t points) {
         std::to_string(model.control.directions.size()) + " directions), but the case's file system has " +
         (noRoom ? sizeText(freeBytes) + " free" : std::to_string(fs.f_favail) + " free files") +
         ": give fewer frequencies or directions in system/controlDict, or make room (nothing was solved)");
-}
-
-void writeCaseOutput(const CaseModel& model, const RunResults& results, const std::vector<std::string>& folderNames) {
-    writeOutputs(model.caseDir, responseTargets(model, results, folderNames));
 }
 
 }  // namespace ofreq

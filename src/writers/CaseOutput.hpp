@@ -31,12 +31,4 @@ OutputEstimate estimateOutput(const CaseModel& model, std::size_t points, std::u
 // inodes of the case's file system, naming the estimate and what is free.
 void checkOutputFits(const CaseModel& model, std::size_t points);
 
-// The targets of the response quantities: <folder>/<quantity> and postProcessing/<quantity>/<body>.dat.
-// Other outputs append files to the frequency folders (targets[0 .. nFrequencies-1]) or add targets.
-std::vector<OutputTarget> responseTargets(const CaseModel& model, const RunResults& results,
-                                          const std::vector<std::string>& folderNames);
-
-// The response quantities alone: writeOutputs(caseDir, responseTargets(...)).
-void writeCaseOutput(const CaseModel& model, const RunResults& results, const std::vector<std::string>& folderNames);
-
 }  // namespace ofreq

@@ -6,6 +6,7 @@
 
 #include "core/Errors.hpp"
 #include "core/NumberFormat.hpp"
+#include "writers/FiniteCheck.hpp"
 
 namespace ofreq {
 
@@ -14,19 +15,6 @@ namespace {
 std::string header(const char* cls, const std::string& location, const std::string& object) {
     return "FoamFile\n{\n    version     2.0;\n    format      ascii;\n    class       " + std::string(cls) +
            ";\n    location    \"" + location + "\";\n    object      " + object + ";\n}\n";
-}
-
-MatrixXc pointValues(const CaseModel& model, const RunResults& results, const BodyPoint& p, std::size_t f, Quantity q) {
-    const Body& body = model.bodies[p.body];
-    const MatrixXc& x = results.motion[f];
-    return q.factor(model.control.frequencies[f]) *
-           pointResponse(p, body, x.middleRows(results.bodyOffset[p.body], static_cast<Eigen::Index>(body.dofs.size())));
-}
-
-GlobalLayout layoutOf(const CaseModel& model, const RunResults& results) {
-    GlobalLayout l = globalLayout(model);
-    l.offset = results.bodyOffset;
-    return l;
 }
 
 void dofsLine(std::string& s, const Body& body) {
@@ -53,14 +41,22 @@ void eachCategory(const BodyForces& f, Visit visit) {
 
 }  // namespace
 
+MatrixXc pointValues(const CaseModel& model, const RunResults& results, const BodyPoint& p, std::size_t f, Quantity q) {
+    const Body& body = model.bodies[p.body];
+    const MatrixXc& x = results.motion[f];
+    return q.factor(model.control.frequencies[f]) *
+           pointResponse(p, body, x.middleRows(results.layout.offset[p.body], static_cast<Eigen::Index>(body.dofs.size())));
+}
+
 std::string pointResponseFileName(Quantity q) {
     std::string n = q.name();
     n[0] = static_cast<char>(n[0] - 'a' + 'A');
     return "point" + n;
 }
 
-std::string pointResponseFile(const CaseModel& model, const RunResults& results, const std::vector<BodyPoint>& points,
-                              std::size_t f, Quantity q, const std::string& timeName) {
+std::string pointResponseFile(const CaseModel& model, const std::vector<BodyPoint>& points,
+                              const std::vector<std::vector<MatrixXc>>& values, std::size_t f, Quantity q,
+                              const std::string& timeName) {
     const int p = model.control.writePrecision;
     std::string s = header("pointResponse", timeName, pointResponseFileName(q));
     s += "// oFreq " + q.name() + " of points, x_p = xi + theta x (p - referencePoint), per unit wave amplitude,\n"
@@ -68,20 +64,21 @@ std::string pointResponseFile(const CaseModel& model, const RunResults& results,
     s += q.translationUnits();
     s += ".\n";
     appendFrequencyAndDirections(s, model, model.control.frequencies[f]);
-    for (const BodyPoint& bp : points) {
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const BodyPoint& bp = points[i];
         s += "\n" + bp.name + "\n{\n    body    " + model.bodies[bp.body].name + ";\n    position (";
         for (int k = 0; k < 3; ++k) {
             if (k) s += ' ';
             appendNumber(s, bp.position(k), 17);
         }
         s += ");\n    dofs    (x y z);\n    value\n";
-        appendValueRows(s, pointValues(model, results, bp, f, q), p, "    ");
+        appendValueRows(s, values[i][f], p, "    ");
         s += ";\n}\n";
     }
     return s;
 }
 
-std::string pointTable(const CaseModel& model, const RunResults& results, const BodyPoint& bp, Quantity q) {
+std::string pointTable(const CaseModel& model, const BodyPoint& bp, const std::vector<MatrixXc>& values, Quantity q) {
     const int p = model.control.writePrecision;
     std::string s = "# oFreq " + q.name() + " of point " + bp.name + " on body " + model.bodies[bp.body].name +
                     ", per unit wave amplitude; time dependence exp(+i omega t)\n# " +
@@ -91,7 +88,7 @@ std::string pointTable(const CaseModel& model, const RunResults& results, const 
                     q.translationUnit() + "]\n";
     static const char* names[3] = {"x", "y", "z"};
     for (std::size_t f = 0; f < model.control.frequencies.size(); ++f) {
-        const MatrixXc v = pointValues(model, results, bp, f, q);
+        const MatrixXc& v = values[f];
         for (Eigen::Index j = 0; j < v.cols(); ++j)
             for (int k = 0; k < 3; ++k)
                 appendTableRow(s, model.control.frequencies[f], model.control.directions[static_cast<std::size_t>(j)],
@@ -103,7 +100,7 @@ std::string pointTable(const CaseModel& model, const RunResults& results, const 
 std::string forcesFile(const CaseModel& model, const RunResults& results, std::size_t f, const std::string& timeName) {
     const int p = model.control.writePrecision;
     const double omega = model.control.frequencies[f];
-    const GlobalLayout layout = layoutOf(model, results);
+    const GlobalLayout& layout = results.layout;
     std::string s = header("bodyForces", timeName, "forces");
     s += "// oFreq forces on each body by category, per unit wave amplitude, time dependence exp(+i omega t):\n"
          "// forces in N/m, moments in N m/m, about the body's referencePoint. Reactive terms exert\n"
@@ -142,7 +139,7 @@ std::string forcesFile(const CaseModel& model, const RunResults& results, std::s
 
 std::string forcesTable(const CaseModel& model, const RunResults& results, std::size_t b) {
     const int p = model.control.writePrecision;
-    const GlobalLayout layout = layoutOf(model, results);
+    const GlobalLayout& layout = results.layout;
     const Body& body = model.bodies[b];
     std::string s = "# oFreq forces on body " + body.name + " by category, per unit wave amplitude; exp(+i omega t)\n"
                     "# forces in N/m, moments in N m/m, about the referencePoint; label = category[/force[/linkedBody]]:dof\n"
@@ -166,7 +163,7 @@ std::string powerFile(const CaseModel& model, const RunResults& results, const P
                       const std::string& timeName) {
     const int p = model.control.writePrecision;
     const double omega = model.control.frequencies[f];
-    const GlobalLayout layout = layoutOf(model, results);
+    const GlobalLayout& layout = results.layout;
     std::string s = header("absorbedPower", timeName, "power");
     s += "// oFreq mean absorbed power of each absorber of constant/power, P = -1/2 Re sum conj(V) . F over its forces,\n"
          "// in W per (m of wave amplitude)^2, one value per direction; captureWidth = P / J (m), J = rho g^2 / (4 omega)\n"
@@ -191,7 +188,7 @@ std::string powerFile(const CaseModel& model, const RunResults& results, const P
 
 std::string powerTable(const CaseModel& model, const RunResults& results, const PowerSettings& power, std::size_t k) {
     const int p = model.control.writePrecision;
-    const GlobalLayout layout = layoutOf(model, results);
+    const GlobalLayout& layout = results.layout;
     const Absorber& a = power.absorbers[k];
     std::string s = "# oFreq mean absorbed power of " + a.name + " (forces";
     for (const std::string& f : a.forces) s += " " + f;
@@ -231,7 +228,7 @@ std::vector<double> spectrumOf(const CaseModel& model, const SeaStateRun& run, S
 std::vector<ResponseStatistics> bodyStatistics(const CaseModel& model, const RunResults& results, const SeaStateRun& run,
                                                std::size_t b, Quantity q) {
     std::vector<ResponseStatistics> out;
-    const Eigen::Index o = results.bodyOffset[b];
+    const Eigen::Index o = results.layout.offset[b];
     for (std::size_t i = 0; i < model.bodies[b].dofs.size(); ++i) {
         const auto s = spectrumOf(model, run, [&](std::size_t f) {
             return VectorXc(q.factor(model.control.frequencies[f]) *
@@ -356,7 +353,7 @@ std::string spectraTable(const CaseModel& model, const RunResults& results, cons
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t c) {
         return model.control.frequencies[a] < model.control.frequencies[c];
     });
-    const Eigen::Index o = results.bodyOffset[b];
+    const Eigen::Index o = results.layout.offset[b];
     for (std::size_t f : order) {
         const double omega = model.control.frequencies[f];
         const double sw = run.state.spectrum(omega);
@@ -402,7 +399,7 @@ double seaStateAbsorbedPower(const CaseModel& model, const RunResults& results, 
 std::string seaStatePowerFile(const CaseModel& model, const RunResults& results, const SeaStateRun& run,
                               const PowerSettings& power) {
     const int p = model.control.writePrecision;
-    const GlobalLayout layout = layoutOf(model, results);
+    const GlobalLayout& layout = results.layout;
     std::string s = header("seaStatePower", "postProcessing/statistics/" + run.state.name, "power");
     s += "// oFreq mean absorbed power in the sea state: P = int 2 S(omega) sum_k w_k P1(omega, beta_k) d omega, P1 the\n"
          "// power per unit amplitude squared; J = rho g^2 int S(omega) / (2 omega) d omega, the deep-water energy flux\n"
@@ -452,7 +449,7 @@ std::string naturalFrequenciesFile(const CaseModel& model, const RunResults& res
             s += "); value (";
             for (std::size_t i = 0; i < body.dofs.size(); ++i) {
                 if (i) s += ' ';
-                appendNumber(s, m.shape(results.bodyOffset[b] + static_cast<Eigen::Index>(i)), p);
+                appendNumber(s, m.shape(results.layout.offset[b] + static_cast<Eigen::Index>(i)), p);
             }
             s += "); }\n";
         }
@@ -462,33 +459,6 @@ std::string naturalFrequenciesFile(const CaseModel& model, const RunResults& res
 }
 
 namespace {
-
-// Where a value that is not finite was found, for the message: what, of which body (point, absorber) and DOF
-// (component), at which frequency and direction.
-[[noreturn]] void notFinite(const std::string& what, double value, const std::string& at) {
-    std::string shown = std::isnan(value) ? "nan" : value > 0 ? "inf" : "-inf";
-    throw SolveError("found a value that is not finite (" + shown + ") in " + what + at +
-                     ", expected finite results: the result overflows the range of double precision (a high "
-                     "derivative order at a high frequency, a point far from its body, a response at an undamped "
-                     "resonance?); nothing was written");
-}
-
-std::string atFrequency(double omega, double direction) {
-    return " at " + formatNumber(omega, 10) + " rad/s, direction " + formatNumber(direction, 10) + " deg";
-}
-
-// The first entry of `values` (rows: DOFs or components, columns: directions) that is not finite, or none.
-template <class Name>
-void checkValues(const Eigen::Ref<const MatrixXc>& values, const CaseModel& model, double omega, Name name) {
-    if (values.allFinite()) return;
-    for (Eigen::Index j = 0; j < values.cols(); ++j)
-        for (Eigen::Index i = 0; i < values.rows(); ++i) {
-            const Complex z = values(i, j);
-            if (!std::isfinite(z.real()) || !std::isfinite(z.imag()))
-                notFinite(name(i), std::isfinite(z.real()) ? z.imag() : z.real(),
-                          atFrequency(omega, model.control.directions[static_cast<std::size_t>(j)]));
-        }
-}
 
 void checkStatistics(const std::vector<ResponseStatistics>& st, const std::string& what, const SeaStateRun& run,
                      const std::function<std::string(std::size_t)>& component) {
@@ -516,25 +486,14 @@ void checkFiniteResults(const CaseModel& model, const RunResults& results, const
                         const PowerSettings& power, const std::vector<SeaStateRun>& seaStates,
                         const NaturalFrequencies* natural) {
     const std::vector<double>& w = model.control.frequencies;
-    const GlobalLayout layout = layoutOf(model, results);
+    const GlobalLayout& layout = results.layout;
     const auto bodyDof = [&](std::size_t b, Eigen::Index i) {
         return "body " + model.bodies[b].name + ", DOF " +
                std::string(dofName(model.bodies[b].dofs[static_cast<std::size_t>(i)]));
     };
     static const char* axes[3] = {"x", "y", "z"};
     for (std::size_t f = 0; f < w.size(); ++f) {
-        for (Quantity q : model.control.outputs) {
-            const MatrixXc v = q.factor(w[f]) * results.motion[f];
-            for (std::size_t b = 0; b < model.bodies.size(); ++b)
-                checkValues(v.middleRows(results.bodyOffset[b], static_cast<Eigen::Index>(model.bodies[b].dofs.size())),
-                            model, w[f], [&](Eigen::Index i) { return q.name() + " of " + bodyDof(b, i); });
-            for (const BodyPoint& p : points)
-                checkValues(pointValues(model, results, p, f, q), model, w[f], [&](Eigen::Index k) {
-                    return q.name() + " of point " + p.name + " (body " + model.bodies[p.body].name +
-                           "), component " + axes[k];
-                });
-        }
-        if (model.control.extra.forces)
+        if (model.control.has("forces"))
             for (std::size_t b = 0; b < model.bodies.size(); ++b)
                 eachCategory(bodyForces(model, layout, b, w[f], results.motion[f]),
                              [&](const char* category, const std::string& name, const MatrixXc& v) {
@@ -543,7 +502,7 @@ void checkFiniteResults(const CaseModel& model, const RunResults& results, const
                                             ") on " + bodyDof(b, i);
                                  });
                              });
-        if (model.control.extra.power)
+        if (model.control.has("power"))
             for (const Absorber& a : power.absorbers) {
                 const VectorX pw = absorbedPower(model, layout, a, w[f], results.motion[f]);
                 const double flux = w[f] > 0 ? energyFlux(power, w[f]) : 0.0;
@@ -565,14 +524,14 @@ void checkFiniteResults(const CaseModel& model, const RunResults& results, const
         for (std::size_t f = 0; f < w.size(); ++f)
             for (std::size_t b = 0; b < model.bodies.size(); ++b)
                 for (std::size_t i = 0; i < model.bodies[b].dofs.size(); ++i) {
-                    const Eigen::Index row = results.bodyOffset[b] + static_cast<Eigen::Index>(i);
+                    const Eigen::Index row = results.layout.offset[b] + static_cast<Eigen::Index>(i);
                     const double sx =
                         responseSpectrum(results.motion[f].row(row).transpose(), run.weights, run.state.spectrum(w[f]));
                     if (!std::isfinite(sx))
                         notFinite("the motion spectrum of " + bodyDof(b, static_cast<Eigen::Index>(i)), sx,
                                   " at " + formatNumber(w[f], 10) + " rad/s in sea state " + run.state.name);
                 }
-        if (model.control.extra.power) {
+        if (model.control.has("power")) {
             const double j = seaStateEnergyFlux(model, run, power);
             for (const Absorber& a : power.absorbers) {
                 const double pm = seaStateAbsorbedPower(model, results, layout, run, a);

@@ -15,11 +15,16 @@ namespace ofreq {
 
 // <timeName>/point<Quantity> (pointMotion, pointVelocity, ...): class pointResponse, one sub-dictionary per point
 // with its body, position, components (x y z) and one row of (re im) per direction.
+// `values` [point][frequency]: each point's response, 3 x nDirections (pointValues).
 std::string pointResponseFileName(Quantity q);
-std::string pointResponseFile(const CaseModel& model, const RunResults& results, const std::vector<BodyPoint>& points,
-                              std::size_t frequency, Quantity q, const std::string& timeName);
-// postProcessing/points/<quantity>/<point>.dat
-std::string pointTable(const CaseModel& model, const RunResults& results, const BodyPoint& point, Quantity q);
+std::string pointResponseFile(const CaseModel& model, const std::vector<BodyPoint>& points,
+                              const std::vector<std::vector<MatrixXc>>& values, std::size_t frequency, Quantity q,
+                              const std::string& timeName);
+// postProcessing/points/<quantity>/<point>.dat; `values` [frequency] of the point.
+std::string pointTable(const CaseModel& model, const BodyPoint& point, const std::vector<MatrixXc>& values, Quantity q);
+// The point's response of quantity q at frequency f (3 x nDirections): q.factor(omega) pointResponse.
+MatrixXc pointValues(const CaseModel& model, const RunResults& results, const BodyPoint& point, std::size_t frequency,
+                     Quantity q);
 
 // <timeName>/forces: class bodyForces, per body every category of the force balance.
 std::string forcesFile(const CaseModel& model, const RunResults& results, std::size_t frequency,

@@ -43,7 +43,7 @@ std::string responseFile(const CaseModel& model, const RunResults& results, std:
     appendFrequencyAndDirections(s, model, omega);
     for (std::size_t b = 0; b < model.bodies.size(); ++b) {
         const Body& body = model.bodies[b];
-        const Eigen::Index o = results.bodyOffset[b];
+        const Eigen::Index o = results.layout.offset[b];
         s += '\n';
         s += body.name;
         s += "\n{\n    dofs    (";
@@ -110,7 +110,7 @@ void appendValueRows(std::string& s, const Eigen::Ref<const MatrixXc>& values, i
 std::string responseTable(const CaseModel& model, const RunResults& results, std::size_t b, Quantity q) {
     const int p = model.control.writePrecision;
     const Body& body = model.bodies[b];
-    const Eigen::Index o = results.bodyOffset[b];
+    const Eigen::Index o = results.layout.offset[b];
     std::string s;
     s += "# oFreq ";
     s += q.name();

@@ -4,16 +4,17 @@
 #include <string_view>
 #include <vector>
 
+#include "assembly/GlobalSystem.hpp"
 #include "core/Types.hpp"
 #include "model/CaseModel.hpp"
 
 namespace ofreq {
 
-// Solutions of one run: for each frequency, the global motion X (nGlobal x nDirections), and where each body's
-// rows start.
+// Solutions of one run: for each frequency, the global motion X (nGlobal x nDirections), and the global system's
+// layout (where each body's rows start).
 struct RunResults {
-    std::vector<MatrixXc> motion;           // [frequency]
-    std::vector<Eigen::Index> bodyOffset;   // first global row of each body
+    std::vector<MatrixXc> motion;  // [frequency]
+    GlobalLayout layout;
 };
 
 // `\nfrequency ...;\ndirections (...);\n` of every per-frequency output file, at 17 digits.

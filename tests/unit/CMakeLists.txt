@@ -4,7 +4,7 @@
 set_property(DIRECTORY APPEND PROPERTY LABELS sanitize)
 function(ofreq_unit_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE ofreqSolver ofreqWriters GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ofreqSolver ofreqFunctionObjects GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE OFREQ_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 TEST_PREFIX "${name}."
     PROPERTIES LABELS unit)

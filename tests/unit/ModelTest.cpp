@@ -214,7 +214,6 @@ TEST(ModelControl, OtherControlErrors) {
     struct Bad { const char* text; const char* message; };
     for (const Bad& b : {
              Bad{"directions (0 45 0);", "found the direction 0 twice"},
-             Bad{"outputs (motion speed);", "found the unknown output 'speed'"},
              Bad{"outputs (motion motion);", "found the output motion twice"},
              Bad{"writePrecision 0;", "expected a whole number of significant digits from 1 to 17"},
              Bad{"writePrecision 18;", "from 1 to 17"},
@@ -701,7 +700,7 @@ TEST(ModelBodies, BodyNamesMustBeUsableAsFileNames) {
     // A body's name names its table postProcessing/<quantity>/<body>.dat. The lexer accepts '/' inside a word,
     // so "a/b" is a valid keyword.
     // BUG (src/model/CaseModel.cpp, readCase): such a name is accepted, the whole run is solved, and only
-    // writeCaseOutput fails ("writing the results failed: cannot write .../postProcessing/motion/a/b.dat"), with
+    // the write fails ("writing the results failed: cannot write .../postProcessing/motion/a/b.dat"), with
     // no file, line or keyword. It should be an InputError when constant/bodies is read.
     CaseDir c;
     c.control("frequencies (0.5);\n").bodies("a/b { mass 1; centreOfMass (0 0 0); dofs (heave); }\n");

@@ -10,6 +10,8 @@
 #include "core/NumberFormat.hpp"
 #include "dictionary/Parser.hpp"
 #include "dictionary/ValueReader.hpp"
+#include "functionObjects/FunctionObjects.hpp"
+#include "model/Control.hpp"
 #include "writers/CaseOutput.hpp"
 #include "writers/ResponseWriter.hpp"
 #include "writers/TimeName.hpp"
@@ -113,7 +115,7 @@ CaseModel twoBodyModel(const fs::path& caseDir = {}) {
 
 RunResults twoBodyResults() {
     RunResults r;
-    r.bodyOffset = {0, 3};
+    r.layout = globalLayout(twoBodyModel());  // rows 0-2 the float, row 3 the spar
     MatrixXc x0(4, 2);  // rows: float surge, heave, pitch, spar heave; columns: directions 0 and 45
     x0 << Complex(1, 2), Complex(4, -1),
           Complex(-3, 0), Complex(0, 0),
@@ -347,9 +349,18 @@ TEST(WritersTable, PhaseJustBelowMinus180IsWrittenInsideTheRange) {
     EXPECT_LE(rows[0].phase, 180);
 }
 
-// ------------------------------------------------------------------------------------------------ writeCaseOutput
+// ------------------------------------------------------------------------------------------ the function objects
 
 namespace {
+
+// What oFreq writes of a run whose outputs are response quantities alone: the function objects of the model's
+// outputs executed on `results`, written in one transaction.
+void writeCaseOutput(const CaseModel& m, const RunResults& results) {
+    FunctionObjects functions(m);
+    const GlobalAssembler assembler(m);
+    functions.execute(assembler, results);
+    functions.write({});
+}
 
 bool stagingLeft(const fs::path& caseDir) {
     for (const auto& e : fs::directory_iterator(caseDir))
@@ -382,7 +393,7 @@ TEST(WritersCaseOutput, ReplacesFrequencyFoldersAndWritesTables) {
     earlierRun(dir);
     const CaseModel m = twoBodyModel(dir.path());
     const RunResults r = twoBodyResults();
-    writeCaseOutput(m, r, {"0.5", "2"});
+    writeCaseOutput(m, r);
 
     for (const char* q : {"motion", "velocity", "acceleration"}) {
         for (const char* f : {"0.5", "2"}) {
@@ -410,7 +421,7 @@ TEST(WritersCaseOutput, ReplacesFrequencyFoldersAndWritesTables) {
     // A re-run replaces again.
     RunResults r2 = twoBodyResults();
     r2.motion[0](0, 0) = Complex(42, 0);
-    writeCaseOutput(m, r2, {"0.5", "2"});
+    writeCaseOutput(m, r2);
     const dict::Dictionary d = dict::parseFile(dir.path(), "0.5/motion", "motion");
     EXPECT_EQ(readValue(d, "float")[0][0], Complex(42, 0));
     EXPECT_FALSE(stagingLeft(dir.path()));
@@ -422,7 +433,7 @@ TEST(WritersCaseOutput, AFailureLeavesTheCaseAsItWas) {
     earlierRun(dir);
     testsupport::writeFile(dir / "postProcessing", "not a folder\n");
     const CaseModel m = twoBodyModel(dir.path());
-    EXPECT_THROW(writeCaseOutput(m, twoBodyResults(), {"0.5", "2"}), std::runtime_error);
+    EXPECT_THROW(writeCaseOutput(m, twoBodyResults()), std::runtime_error);
     expectEarlierRunUntouched(dir);
     EXPECT_EQ(testsupport::readFile(dir / "postProcessing"), "not a folder\n");
 }
@@ -433,7 +444,21 @@ TEST(WritersCaseOutput, AFailureWhileWritingLeavesNothingBehind) {
     earlierRun(dir);
     CaseModel m = twoBodyModel(dir.path());
     m.bodies[1].name = std::string(300, 'x');
-    EXPECT_THROW(writeCaseOutput(m, twoBodyResults(), {"0.5", "2"}), std::runtime_error);
+    EXPECT_THROW(writeCaseOutput(m, twoBodyResults()), std::runtime_error);
     expectEarlierRunUntouched(dir);
     EXPECT_FALSE(fs::exists(dir / "postProcessing"));
+}
+
+TEST(WritersFunctionObjects, AnUnknownOutputIsAnErrorAtItsLine) {
+    // controlDict's outputs: a name that is neither a response quantity nor in the table of function objects.
+    Log log;
+    CaseModel m = twoBodyModel();
+    m.control = readControl(dict::parseString("frequencies (0.5);\noutputs\n(\n    motion\n    speed\n);\n",
+                                              "system/controlDict", "controlDict"),
+                            log);
+    const InputError e = thrown<InputError>([&] { FunctionObjects functions(m); });
+    EXPECT_EQ(e.where().file, "system/controlDict");
+    EXPECT_EQ(e.where().firstLine, 5);
+    EXPECT_CONTAINS(e.what(), "found the unknown output 'speed', expected motion, velocity, acceleration, "
+                              "derivative<N> (N = 3 to 99), points, forces, power, statistics or naturalFrequencies");
 }

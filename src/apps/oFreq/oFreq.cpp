@@ -17,6 +17,7 @@
 #include "solver/Solver.hpp"
 #include "dictionary/Parser.hpp"
 #include "postprocessing/Points.hpp"
+#include "functionObjects/FunctionObjects.hpp"
 #include "writers/CaseOutput.hpp"
 #include "writers/PostWriters.hpp"
 #include "writers/TimeName.hpp"
@@ -55,14 +56,14 @@ int run(const std::string& caseDir, unsigned threads) {
     for (const std::string& n : model.notes) std::cout << n << '\n';
     for (const std::string& w : model.warnings) std::cout << "warning: " << w << '\n';
     PowerSettings power;
-    if (model.control.extra.power) {
+    if (model.control.has("power")) {
         Log notes;
         power = readPower(caseDir, model, notes);
         notes.print(std::cout);
         std::cout << "read constant/power: " << power.absorbers.size() << " absorbers\n";
     }
     std::vector<SeaStateRun> seaStates;
-    if (model.control.extra.statistics) {
+    if (model.control.has("statistics")) {
         Log notes;
         const dict::Dictionary waves =
             parseOutputInput(caseDir, model.control, "constant/waves", "waves", "statistics");
@@ -84,32 +85,15 @@ int run(const std::string& caseDir, unsigned threads) {
                             r.state.name.c_str(), r.coverage);
         }
     }
-    std::vector<BodyPoint> points;
-    if (model.control.extra.points) {
-        points = readPoints(caseDir, model);
-        std::cout << "read constant/points: " << points.size() << " points\n";
-    }
-
-    checkOutputFits(model, points.size());  // a run too big for the disk is refused now, not after hours of solving
-    const std::vector<std::string> names = frequencyFolderNames(model.control.frequencies);
-    {  // refused before solving: an output folder that is a link out of the case (deeper ones when writing).
-        // Only names the case already holds can be links: one scan of the case folder picks them out, so a
-        // million frequencies cost one hashed look-up each, not a stat each (review finding 13).
-        std::unordered_set<std::string> present;
-        std::error_code ec;
-        for (const auto& e : std::filesystem::directory_iterator(caseDir, ec)) present.insert(e.path().filename());
-        std::vector<std::string> top;
-        for (const std::string& n : names)
-            if (ec || present.count(n)) top.push_back(n);
-        top.push_back("postProcessing");
-        checkInsideCase(caseDir, top);
-    }
+    FunctionObjects functions(model);
+    const std::vector<std::string>& names = functions.folderNames();
+    const std::vector<BodyPoint>& points = functions.shared().points;
     const GlobalAssembler assembler(model);
     std::printf("ExecutionTime = %.3f s (case read)\n", since(start));
     std::cout << "global system: " << assembler.layout().size << " equations, derivative orders 0 to "
               << assembler.maxOrder() << "; solving on " << threads << (threads == 1 ? " thread" : " threads") << "\n\n";
     RunResults results;
-    results.bodyOffset = assembler.layout().offset;
+    results.layout = assembler.layout();
     results.motion.reserve(model.control.frequencies.size());
     std::vector<Solution> solutions = solveFrequencies(model, assembler, threads);
     const SolverLimits limits;
@@ -135,7 +119,7 @@ int run(const std::string& caseDir, unsigned threads) {
     }
     std::printf("ExecutionTime = %.3f s (all frequencies solved)\n", since(start));
     NaturalFrequencies natural;
-    if (model.control.extra.naturalFrequencies) {
+    if (model.control.has("naturalFrequencies")) {
         natural = naturalFrequencies(assembler);
         std::printf("\nnatural frequencies (%zu modes, %d without restoring):\n", natural.modes.size(), natural.freeModes);
         for (const std::string& n : natural.notes) std::printf("%s\n", n.c_str());
@@ -146,20 +130,9 @@ int run(const std::string& caseDir, unsigned threads) {
                         m.note.c_str());
     }
     std::fflush(stdout);
-    std::vector<OutputTarget> targets = responseTargets(model, results, names);
-    if (!points.empty()) {
-        for (Quantity q : model.control.outputs) {
-            OutputTarget table{"postProcessing/points/" + q.name(), {}};
-            for (std::size_t f = 0; f < names.size(); ++f)
-                targets[f].files.push_back({pointResponseFileName(q), [&, f, q] {
-                                                return pointResponseFile(model, results, points, f, q, names[f]);
-                                            }});
-            for (const BodyPoint& p : points)
-                table.files.push_back({p.name + ".dat", [&, q] { return pointTable(model, results, p, q); }});
-            targets.push_back(std::move(table));
-        }
-    }
-    if (model.control.extra.forces) {
+    functions.execute(assembler, results);
+    std::vector<OutputTarget> targets = functions.targets();
+    if (model.control.has("forces")) {
         OutputTarget table{"postProcessing/forces", {}};
         for (std::size_t f = 0; f < names.size(); ++f)
             targets[f].files.push_back({"forces", [&, f] { return forcesFile(model, results, f, names[f]); }});
@@ -167,7 +140,7 @@ int run(const std::string& caseDir, unsigned threads) {
             table.files.push_back({model.bodies[b].name + ".dat", [&, b] { return forcesTable(model, results, b); }});
         targets.push_back(std::move(table));
     }
-    if (model.control.extra.power) {
+    if (model.control.has("power")) {
         OutputTarget table{"postProcessing/power", {}};
         for (std::size_t f = 0; f < names.size(); ++f)
             targets[f].files.push_back({"power", [&, f] { return powerFile(model, results, power, f, names[f]); }});
@@ -189,18 +162,18 @@ int run(const std::string& caseDir, unsigned threads) {
             stats.files.push_back({model.bodies[b].name + ".dat", [&, b] { return statisticsTable(model, results, run, b); }});
             spectra.files.push_back({model.bodies[b].name + ".dat", [&, b] { return spectraTable(model, results, run, b); }});
         }
-        if (model.control.extra.power)
+        if (model.control.has("power"))
             stats.files.push_back({"power", [&] { return seaStatePowerFile(model, results, run, power); }});
         targets.push_back(std::move(stats));
         targets.push_back(std::move(spectra));
     }
-    if (model.control.extra.naturalFrequencies)
+    if (model.control.has("naturalFrequencies"))
         targets.push_back({"postProcessing/naturalFrequencies", {{"", [&] {
                                return naturalFrequenciesFile(model, results, natural);
                            }}}});
     // Before anything reaches the case: every value that would be written is finite.
     checkFiniteResults(model, results, points, power, seaStates,
-                       model.control.extra.naturalFrequencies ? &natural : nullptr);
+                       model.control.has("naturalFrequencies") ? &natural : nullptr);
     writeOutputs(model.caseDir, targets, log);
     std::cout << "\nwrote " << names.size() << " frequency folders";
     for (std::size_t k = names.size(); k < targets.size(); ++k) std::cout << ", " << targets[k].path;
