@@ -16,6 +16,7 @@ namespace ofreq {
 // acceleration, derivative<N>) are all one function object, newResponses, which comes first.
 std::unique_ptr<FunctionObject> newResponses();
 std::unique_ptr<FunctionObject> newPoints();
+std::unique_ptr<FunctionObject> newForces();
 
 namespace {
 
@@ -26,7 +27,7 @@ struct FunctionObjectType {
 
 const FunctionObjectType functionObjectTypes[] = {
     {"points", newPoints},
-    {"forces", nullptr},              // not yet a function object: written by oFreq.cpp
+    {"forces", newForces},
     {"power", nullptr},               // not yet a function object: written by oFreq.cpp
     {"statistics", nullptr},          // not yet a function object: written by oFreq.cpp
     {"naturalFrequencies", nullptr},  // not yet a function object: written by oFreq.cpp

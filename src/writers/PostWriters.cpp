@@ -26,19 +26,6 @@ void dofsLine(std::string& s, const Body& body) {
     s += ");\n";
 }
 
-// Every category of a body's forces, in file order, with its name.
-template <class Visit>
-void eachCategory(const BodyForces& f, Visit visit) {
-    visit("userActive", "", f.userActive);
-    for (const NamedForce& r : f.userReactive) visit("userReactive", r.name, r.value);
-    for (const NamedForce& c : f.crossBody) visit("crossBody", c.name + "/" + c.linkedBody, c.value);
-    visit("excitation", "", f.excitation);
-    visit("radiation", "", f.radiation);
-    visit("hydrostatic", "", f.hydrostatic);
-    visit("inertial", "", f.inertial);
-    visit("sum", "", f.sum);
-}
-
 }  // namespace
 
 MatrixXc pointValues(const CaseModel& model, const RunResults& results, const BodyPoint& p, std::size_t f, Quantity q) {
@@ -97,17 +84,17 @@ std::string pointTable(const CaseModel& model, const BodyPoint& bp, const std::v
     return s;
 }
 
-std::string forcesFile(const CaseModel& model, const RunResults& results, std::size_t f, const std::string& timeName) {
+std::string forcesFile(const CaseModel& model, const std::vector<BodyForces>& forces, std::size_t f,
+                       const std::string& timeName) {
     const int p = model.control.writePrecision;
     const double omega = model.control.frequencies[f];
-    const GlobalLayout& layout = results.layout;
     std::string s = header("bodyForces", timeName, "forces");
     s += "// oFreq forces on each body by category, per unit wave amplitude, time dependence exp(+i omega t):\n"
          "// forces in N/m, moments in N m/m, about the body's referencePoint. Reactive terms exert\n"
          "// -sum_v (i omega)^v K_v X, the inertial (d'Alembert) force is omega^2 M X; `sum` is zero to round-off.\n";
     appendFrequencyAndDirections(s, model, omega);
     for (std::size_t b = 0; b < model.bodies.size(); ++b) {
-        const BodyForces bf = bodyForces(model, layout, b, omega, results.motion[f]);
+        const BodyForces& bf = forces[b];
         s += "\n" + model.bodies[b].name + "\n{\n";
         dofsLine(s, model.bodies[b]);
         std::string open;  // the sub-dictionary (userReactive, crossBody) being written
@@ -137,9 +124,8 @@ std::string forcesFile(const CaseModel& model, const RunResults& results, std::s
     return s;
 }
 
-std::string forcesTable(const CaseModel& model, const RunResults& results, std::size_t b) {
+std::string forcesTable(const CaseModel& model, const std::vector<std::vector<BodyForces>>& forces, std::size_t b) {
     const int p = model.control.writePrecision;
-    const GlobalLayout& layout = results.layout;
     const Body& body = model.bodies[b];
     std::string s = "# oFreq forces on body " + body.name + " by category, per unit wave amplitude; exp(+i omega t)\n"
                     "# forces in N/m, moments in N m/m, about the referencePoint; label = category[/force[/linkedBody]]:dof\n"
@@ -147,7 +133,7 @@ std::string forcesTable(const CaseModel& model, const RunResults& results, std::
                     "imag[N/m|N*m/m]\n";
     for (std::size_t f = 0; f < model.control.frequencies.size(); ++f) {
         const double omega = model.control.frequencies[f];
-        const BodyForces bf = bodyForces(model, layout, b, omega, results.motion[f]);
+        const BodyForces& bf = forces[f][b];
         for (std::size_t j = 0; j < model.control.directions.size(); ++j)
             eachCategory(bf, [&](const char* category, const std::string& name, const MatrixXc& v) {
                 const std::string prefix = std::string(category) + (name.empty() ? "" : "/" + name) + ":";
@@ -493,15 +479,6 @@ void checkFiniteResults(const CaseModel& model, const RunResults& results, const
     };
     static const char* axes[3] = {"x", "y", "z"};
     for (std::size_t f = 0; f < w.size(); ++f) {
-        if (model.control.has("forces"))
-            for (std::size_t b = 0; b < model.bodies.size(); ++b)
-                eachCategory(bodyForces(model, layout, b, w[f], results.motion[f]),
-                             [&](const char* category, const std::string& name, const MatrixXc& v) {
-                                 checkValues(v, model, w[f], [&](Eigen::Index i) {
-                                     return "the forces (" + std::string(category) + (name.empty() ? "" : " " + name) +
-                                            ") on " + bodyDof(b, i);
-                                 });
-                             });
         if (model.control.has("power"))
             for (const Absorber& a : power.absorbers) {
                 const VectorX pw = absorbedPower(model, layout, a, w[f], results.motion[f]);

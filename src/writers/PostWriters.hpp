@@ -26,11 +26,25 @@ std::string pointTable(const CaseModel& model, const BodyPoint& point, const std
 MatrixXc pointValues(const CaseModel& model, const RunResults& results, const BodyPoint& point, std::size_t frequency,
                      Quantity q);
 
-// <timeName>/forces: class bodyForces, per body every category of the force balance.
-std::string forcesFile(const CaseModel& model, const RunResults& results, std::size_t frequency,
+// <timeName>/forces: class bodyForces, per body every category of the force balance; `forces` [body] at the
+// frequency.
+std::string forcesFile(const CaseModel& model, const std::vector<BodyForces>& forces, std::size_t frequency,
                        const std::string& timeName);
-// postProcessing/forces/<body>.dat: one line per frequency, direction, category and DOF.
-std::string forcesTable(const CaseModel& model, const RunResults& results, std::size_t body);
+// postProcessing/forces/<body>.dat: one line per frequency, direction, category and DOF; `forces` [frequency][body].
+std::string forcesTable(const CaseModel& model, const std::vector<std::vector<BodyForces>>& forces, std::size_t body);
+
+// Every category of a body's forces, in file order, with its name.
+template <class Visit>
+void eachCategory(const BodyForces& f, Visit visit) {
+    visit("userActive", "", f.userActive);
+    for (const NamedForce& r : f.userReactive) visit("userReactive", r.name, r.value);
+    for (const NamedForce& c : f.crossBody) visit("crossBody", c.name + "/" + c.linkedBody, c.value);
+    visit("excitation", "", f.excitation);
+    visit("radiation", "", f.radiation);
+    visit("hydrostatic", "", f.hydrostatic);
+    visit("inertial", "", f.inertial);
+    visit("sum", "", f.sum);
+}
 
 // <timeName>/power: class absorbedPower, per absorber the power (W/m^2) and capture width (m) per direction.
 std::string powerFile(const CaseModel& model, const RunResults& results, const PowerSettings& power, std::size_t frequency,

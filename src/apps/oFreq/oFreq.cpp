@@ -132,14 +132,6 @@ int run(const std::string& caseDir, unsigned threads) {
     std::fflush(stdout);
     functions.execute(assembler, results);
     std::vector<OutputTarget> targets = functions.targets();
-    if (model.control.has("forces")) {
-        OutputTarget table{"postProcessing/forces", {}};
-        for (std::size_t f = 0; f < names.size(); ++f)
-            targets[f].files.push_back({"forces", [&, f] { return forcesFile(model, results, f, names[f]); }});
-        for (std::size_t b = 0; b < model.bodies.size(); ++b)
-            table.files.push_back({model.bodies[b].name + ".dat", [&, b] { return forcesTable(model, results, b); }});
-        targets.push_back(std::move(table));
-    }
     if (model.control.has("power")) {
         OutputTarget table{"postProcessing/power", {}};
         for (std::size_t f = 0; f < names.size(); ++f)
