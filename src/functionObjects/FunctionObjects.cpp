@@ -17,6 +17,7 @@ namespace ofreq {
 std::unique_ptr<FunctionObject> newResponses();
 std::unique_ptr<FunctionObject> newPoints();
 std::unique_ptr<FunctionObject> newForces();
+std::unique_ptr<FunctionObject> newPower();
 
 namespace {
 
@@ -28,7 +29,7 @@ struct FunctionObjectType {
 const FunctionObjectType functionObjectTypes[] = {
     {"points", newPoints},
     {"forces", newForces},
-    {"power", nullptr},               // not yet a function object: written by oFreq.cpp
+    {"power", newPower},
     {"statistics", nullptr},          // not yet a function object: written by oFreq.cpp
     {"naturalFrequencies", nullptr},  // not yet a function object: written by oFreq.cpp
 };

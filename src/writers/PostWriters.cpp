@@ -145,19 +145,18 @@ std::string forcesTable(const CaseModel& model, const std::vector<std::vector<Bo
     return s;
 }
 
-std::string powerFile(const CaseModel& model, const RunResults& results, const PowerSettings& power, std::size_t f,
-                      const std::string& timeName) {
+std::string powerFile(const CaseModel& model, const PowerSettings& power, const std::vector<VectorX>& absorbed,
+                      std::size_t f, const std::string& timeName) {
     const int p = model.control.writePrecision;
     const double omega = model.control.frequencies[f];
-    const GlobalLayout& layout = results.layout;
     std::string s = header("absorbedPower", timeName, "power");
     s += "// oFreq mean absorbed power of each absorber of constant/power, P = -1/2 Re sum conj(V) . F over its forces,\n"
          "// in W per (m of wave amplitude)^2, one value per direction; captureWidth = P / J (m), J = rho g^2 / (4 omega)\n"
          "// the deep-water energy flux of a unit-amplitude wave.\n";
     appendFrequencyAndDirections(s, model, omega);
-    for (const Absorber& a : power.absorbers) {
-        const VectorX pw = absorbedPower(model, layout, a, omega, results.motion[f]);
-        s += "\n" + a.name + "\n{\n    power           (";
+    for (std::size_t k = 0; k < power.absorbers.size(); ++k) {
+        const VectorX& pw = absorbed[k];
+        s += "\n" + power.absorbers[k].name + "\n{\n    power           (";
         for (Eigen::Index j = 0; j < pw.size(); ++j) {
             if (j) s += ' ';
             appendNumber(s, pw(j), p);
@@ -172,9 +171,9 @@ std::string powerFile(const CaseModel& model, const RunResults& results, const P
     return s;
 }
 
-std::string powerTable(const CaseModel& model, const RunResults& results, const PowerSettings& power, std::size_t k) {
+std::string powerTable(const CaseModel& model, const PowerSettings& power,
+                       const std::vector<std::vector<VectorX>>& absorbed, std::size_t k) {
     const int p = model.control.writePrecision;
-    const GlobalLayout& layout = results.layout;
     const Absorber& a = power.absorbers[k];
     std::string s = "# oFreq mean absorbed power of " + a.name + " (forces";
     for (const std::string& f : a.forces) s += " " + f;
@@ -185,7 +184,7 @@ std::string powerTable(const CaseModel& model, const RunResults& results, const 
     s += "\n# omega[rad/s] direction[deg] power[W/m^2] captureWidth[m]\n";
     for (std::size_t f = 0; f < model.control.frequencies.size(); ++f) {
         const double omega = model.control.frequencies[f];
-        const VectorX pw = absorbedPower(model, layout, a, omega, results.motion[f]);
+        const VectorX& pw = absorbed[f][k];
         for (Eigen::Index j = 0; j < pw.size(); ++j) {
             appendNumber(s, omega, 17);
             s += ' ';
@@ -478,17 +477,6 @@ void checkFiniteResults(const CaseModel& model, const RunResults& results, const
                std::string(dofName(model.bodies[b].dofs[static_cast<std::size_t>(i)]));
     };
     static const char* axes[3] = {"x", "y", "z"};
-    for (std::size_t f = 0; f < w.size(); ++f) {
-        if (model.control.has("power"))
-            for (const Absorber& a : power.absorbers) {
-                const VectorX pw = absorbedPower(model, layout, a, w[f], results.motion[f]);
-                const double flux = w[f] > 0 ? energyFlux(power, w[f]) : 0.0;
-                for (Eigen::Index j = 0; j < pw.size(); ++j)
-                    if (!std::isfinite(pw(j)) || (flux > 0 && !std::isfinite(pw(j) / flux)))
-                        notFinite("the power (or capture width) of absorber " + a.name, pw(j) / (flux > 0 ? flux : 1.0),
-                                  atFrequency(w[f], model.control.directions[static_cast<std::size_t>(j)]));
-            }
-    }
     for (const SeaStateRun& run : seaStates) {
         for (Quantity q : model.control.outputs) {
             for (std::size_t b = 0; b < model.bodies.size(); ++b)

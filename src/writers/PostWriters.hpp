@@ -46,11 +46,13 @@ void eachCategory(const BodyForces& f, Visit visit) {
     visit("sum", "", f.sum);
 }
 
-// <timeName>/power: class absorbedPower, per absorber the power (W/m^2) and capture width (m) per direction.
-std::string powerFile(const CaseModel& model, const RunResults& results, const PowerSettings& power, std::size_t frequency,
-                      const std::string& timeName);
-// postProcessing/power/<absorber>.dat: omega direction power captureWidth.
-std::string powerTable(const CaseModel& model, const RunResults& results, const PowerSettings& power, std::size_t absorber);
+// <timeName>/power: class absorbedPower, per absorber the power (W/m^2) and capture width (m) per direction;
+// `absorbed` [absorber] at the frequency, per direction (absorbedPower).
+std::string powerFile(const CaseModel& model, const PowerSettings& power, const std::vector<VectorX>& absorbed,
+                      std::size_t frequency, const std::string& timeName);
+// postProcessing/power/<absorber>.dat: omega direction power captureWidth; `absorbed` [frequency][absorber].
+std::string powerTable(const CaseModel& model, const PowerSettings& power,
+                       const std::vector<std::vector<VectorX>>& absorbed, std::size_t absorber);
 
 // A sea state of the run, with its weights over the case's directions and the share of the spectrum's m0 that
 // the case's frequencies cover (the trapezoidal m0 of S over them, divided by Hs^2 / 16).

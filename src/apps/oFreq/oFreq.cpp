@@ -55,13 +55,6 @@ int run(const std::string& caseDir, unsigned threads) {
     const CaseModel model = readCase(caseDir);
     for (const std::string& n : model.notes) std::cout << n << '\n';
     for (const std::string& w : model.warnings) std::cout << "warning: " << w << '\n';
-    PowerSettings power;
-    if (model.control.has("power")) {
-        Log notes;
-        power = readPower(caseDir, model, notes);
-        notes.print(std::cout);
-        std::cout << "read constant/power: " << power.absorbers.size() << " absorbers\n";
-    }
     std::vector<SeaStateRun> seaStates;
     if (model.control.has("statistics")) {
         Log notes;
@@ -88,6 +81,7 @@ int run(const std::string& caseDir, unsigned threads) {
     FunctionObjects functions(model);
     const std::vector<std::string>& names = functions.folderNames();
     const std::vector<BodyPoint>& points = functions.shared().points;
+    const PowerSettings& power = functions.shared().power ? *functions.shared().power : PowerSettings{};
     const GlobalAssembler assembler(model);
     std::printf("ExecutionTime = %.3f s (case read)\n", since(start));
     std::cout << "global system: " << assembler.layout().size << " equations, derivative orders 0 to "
@@ -132,14 +126,6 @@ int run(const std::string& caseDir, unsigned threads) {
     std::fflush(stdout);
     functions.execute(assembler, results);
     std::vector<OutputTarget> targets = functions.targets();
-    if (model.control.has("power")) {
-        OutputTarget table{"postProcessing/power", {}};
-        for (std::size_t f = 0; f < names.size(); ++f)
-            targets[f].files.push_back({"power", [&, f] { return powerFile(model, results, power, f, names[f]); }});
-        for (std::size_t k = 0; k < power.absorbers.size(); ++k)
-            table.files.push_back({power.absorbers[k].name + ".dat", [&, k] { return powerTable(model, results, power, k); }});
-        targets.push_back(std::move(table));
-    }
     for (const SeaStateRun& run : seaStates) {
         OutputTarget stats{"postProcessing/statistics/" + run.state.name, {}};
         OutputTarget spectra{"postProcessing/spectra/" + run.state.name, {}};
