@@ -94,7 +94,8 @@ target_link_libraries(ofreqWriters PUBLIC ofreqPost)
 # The outputs as function objects (read, execute, write), selected by controlDict's outputs.
 add_library(ofreqFunctionObjects STATIC src/functionObjects/FunctionObjects.cpp
   src/functionObjects/ResponsesFunction.cpp src/functionObjects/PointsFunction.cpp
-  src/functionObjects/ForcesFunction.cpp src/functionObjects/PowerFunction.cpp)
+  src/functionObjects/ForcesFunction.cpp src/functionObjects/PowerFunction.cpp
+  src/functionObjects/StatisticsFunction.cpp)
 target_link_libraries(ofreqFunctionObjects PUBLIC ofreqWriters)
 
 add_executable(oFreq src/apps/oFreq/oFreq.cpp)

@@ -18,6 +18,7 @@ std::unique_ptr<FunctionObject> newResponses();
 std::unique_ptr<FunctionObject> newPoints();
 std::unique_ptr<FunctionObject> newForces();
 std::unique_ptr<FunctionObject> newPower();
+std::unique_ptr<FunctionObject> newStatistics();
 
 namespace {
 
@@ -30,7 +31,7 @@ const FunctionObjectType functionObjectTypes[] = {
     {"points", newPoints},
     {"forces", newForces},
     {"power", newPower},
-    {"statistics", nullptr},          // not yet a function object: written by oFreq.cpp
+    {"statistics", newStatistics},
     {"naturalFrequencies", nullptr},  // not yet a function object: written by oFreq.cpp
 };
 

@@ -2,11 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 
-#include "core/Errors.hpp"
 #include "core/NumberFormat.hpp"
-#include "writers/FiniteCheck.hpp"
 
 namespace ofreq {
 
@@ -201,41 +198,6 @@ std::string powerTable(const CaseModel& model, const PowerSettings& power,
 
 namespace {
 
-// The spectrum of one response series (rows of `series(f)` are the directions) at every frequency of the run.
-template <class Series>
-std::vector<double> spectrumOf(const CaseModel& model, const SeaStateRun& run, Series series) {
-    std::vector<double> s(model.control.frequencies.size());
-    for (std::size_t f = 0; f < s.size(); ++f)
-        s[f] = responseSpectrum(series(f), run.weights, run.state.spectrum(model.control.frequencies[f]));
-    return s;
-}
-
-std::vector<ResponseStatistics> bodyStatistics(const CaseModel& model, const RunResults& results, const SeaStateRun& run,
-                                               std::size_t b, Quantity q) {
-    std::vector<ResponseStatistics> out;
-    const Eigen::Index o = results.layout.offset[b];
-    for (std::size_t i = 0; i < model.bodies[b].dofs.size(); ++i) {
-        const auto s = spectrumOf(model, run, [&](std::size_t f) {
-            return VectorXc(q.factor(model.control.frequencies[f]) *
-                            results.motion[f].row(o + static_cast<Eigen::Index>(i)).transpose());
-        });
-        out.push_back(responseStatistics(spectralMoments(model.control.frequencies, s), run.state.duration));
-    }
-    return out;
-}
-
-std::vector<ResponseStatistics> pointStatistics(const CaseModel& model, const RunResults& results, const SeaStateRun& run,
-                                                const BodyPoint& p, Quantity q) {
-    std::vector<MatrixXc> values(model.control.frequencies.size());
-    for (std::size_t f = 0; f < values.size(); ++f) values[f] = pointValues(model, results, p, f, q);
-    std::vector<ResponseStatistics> out;
-    for (Eigen::Index k = 0; k < 3; ++k) {
-        const auto s = spectrumOf(model, run, [&](std::size_t f) { return VectorXc(values[f].row(k).transpose()); });
-        out.push_back(responseStatistics(spectralMoments(model.control.frequencies, s), run.state.duration));
-    }
-    return out;
-}
-
 void seaStateHeader(std::string& s, const SeaStateRun& run) {
     s += "// sea state " + run.state.name + ": " + run.state.spectrum.describe() + "; heading ";
     appendNumber(s, run.state.heading, 10);
@@ -274,7 +236,8 @@ void statisticsEntries(std::string& s, const std::vector<ResponseStatistics>& st
 
 }  // namespace
 
-std::string statisticsFile(const CaseModel& model, const RunResults& results, const SeaStateRun& run, Quantity q) {
+std::string statisticsFile(const CaseModel& model, const SeaStateRun& run, const SeaStateResults& r, std::size_t k) {
+    const Quantity q = model.control.outputs[k];
     std::string s = header("responseStatistics", "postProcessing/statistics/" + run.state.name, q.name());
     s += "// oFreq statistics of " + q.name() + " (" + q.meaning() + ") in the sea state: rms and amplitudes in\n"
          "// the response's own units (the RAO's " + q.units() + ", times metres of wave), m_n in their squares\n"
@@ -283,26 +246,28 @@ std::string statisticsFile(const CaseModel& model, const RunResults& results, co
     for (std::size_t b = 0; b < model.bodies.size(); ++b) {
         s += "\n" + model.bodies[b].name + "\n{\n";
         dofsLine(s, model.bodies[b]);
-        statisticsEntries(s, bodyStatistics(model, results, run, b, q), model.control.writePrecision);
+        statisticsEntries(s, r.bodies[k][b], model.control.writePrecision);
         s += "}\n";
     }
     return s;
 }
 
-std::string pointStatisticsFile(const CaseModel& model, const RunResults& results, const SeaStateRun& run,
-                                const std::vector<BodyPoint>& points, Quantity q) {
+std::string pointStatisticsFile(const CaseModel& model, const SeaStateRun& run, const SeaStateResults& r,
+                                const std::vector<BodyPoint>& points, std::size_t k) {
+    const Quantity q = model.control.outputs[k];
     std::string s = header("responseStatistics", "postProcessing/statistics/" + run.state.name, pointResponseFileName(q));
     s += "// oFreq statistics of the points' " + q.name() + " along global x y z\n";
     seaStateHeader(s, run);
-    for (const BodyPoint& p : points) {
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const BodyPoint& p = points[i];
         s += "\n" + p.name + "\n{\n    body    " + model.bodies[p.body].name + ";\n    dofs    (x y z);\n";
-        statisticsEntries(s, pointStatistics(model, results, run, p, q), model.control.writePrecision);
+        statisticsEntries(s, r.points[k][i], model.control.writePrecision);
         s += "}\n";
     }
     return s;
 }
 
-std::string statisticsTable(const CaseModel& model, const RunResults& results, const SeaStateRun& run, std::size_t b) {
+std::string statisticsTable(const CaseModel& model, const SeaStateRun& run, const SeaStateResults& r, std::size_t b) {
     const int p = model.control.writePrecision;
     std::string s = "# oFreq statistics of body " + model.bodies[b].name + " in sea state " + run.state.name + ": " +
                     run.state.spectrum.describe() +
@@ -310,8 +275,9 @@ std::string statisticsTable(const CaseModel& model, const RunResults& results, c
                     "m/s^2 or rad/s^2 (acceleration), m/s^N or rad/s^N (derivativeN)\n# quantity dof m0[u^2] "
                     "m1[u^2*rad/s] m2[u^2*(rad/s)^2] m4[u^2*(rad/s)^4] rms[u] significantAmplitude[u] "
                     "significantDoubleAmplitude[u] Tz[s] mostProbableMaximum[u]\n";
-    for (Quantity q : model.control.outputs) {
-        const auto st = bodyStatistics(model, results, run, b, q);
+    for (std::size_t k = 0; k < model.control.outputs.size(); ++k) {
+        const Quantity q = model.control.outputs[k];
+        const std::vector<ResponseStatistics>& st = r.bodies[k][b];
         for (std::size_t i = 0; i < st.size(); ++i) {
             s += q.name() + " " + std::string(dofName(model.bodies[b].dofs[i]));
             for (double v : {st[i].m.m0, st[i].m.m1, st[i].m.m2, st[i].m.m4, st[i].rms, st[i].significantAmplitude,
@@ -325,7 +291,7 @@ std::string statisticsTable(const CaseModel& model, const RunResults& results, c
     return s;
 }
 
-std::string spectraTable(const CaseModel& model, const RunResults& results, const SeaStateRun& run, std::size_t b) {
+std::string spectraTable(const CaseModel& model, const SeaStateRun& run, const SeaStateResults& r, std::size_t b) {
     const int p = model.control.writePrecision;
     const Body& body = model.bodies[b];
     std::string s = "# oFreq motion spectra of body " + body.name + " in sea state " + run.state.name + ": " +
@@ -338,7 +304,6 @@ std::string spectraTable(const CaseModel& model, const RunResults& results, cons
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t c) {
         return model.control.frequencies[a] < model.control.frequencies[c];
     });
-    const Eigen::Index o = results.layout.offset[b];
     for (std::size_t f : order) {
         const double omega = model.control.frequencies[f];
         const double sw = run.state.spectrum(omega);
@@ -347,56 +312,28 @@ std::string spectraTable(const CaseModel& model, const RunResults& results, cons
         appendNumber(s, sw, p);
         for (std::size_t i = 0; i < body.dofs.size(); ++i) {
             s += ' ';
-            appendNumber(s, responseSpectrum(results.motion[f].row(o + static_cast<Eigen::Index>(i)).transpose(), run.weights, sw), p);
+            appendNumber(s, r.spectra[b](static_cast<Eigen::Index>(f), static_cast<Eigen::Index>(i)), p);
         }
         s += '\n';
     }
     return s;
 }
 
-namespace {
-
-// J = rho g^2 int S(omega) / (2 omega) d omega, W/m.
-double seaStateEnergyFlux(const CaseModel& model, const SeaStateRun& run, const PowerSettings& power) {
-    const std::vector<double>& w = model.control.frequencies;
-    std::vector<double> flux(w.size());
-    for (std::size_t f = 0; f < w.size(); ++f)
-        flux[f] = w[f] > 0 ? power.rho * power.g * power.g * run.state.spectrum(w[f]) / (2 * w[f]) : 0.0;
-    return spectralMoments(w, flux).m0;
-}
-
-// P = int 2 S(omega) sum_k w_k P1(omega, beta_k) d omega, W.
-double seaStateAbsorbedPower(const CaseModel& model, const RunResults& results, const GlobalLayout& layout,
-                             const SeaStateRun& run, const Absorber& a) {
-    const std::vector<double>& w = model.control.frequencies;
-    std::vector<double> density(w.size());
-    for (std::size_t f = 0; f < w.size(); ++f) {
-        const VectorX pw = absorbedPower(model, layout, a, w[f], results.motion[f]);
-        double sum = 0;
-        for (std::size_t k = 0; k < run.weights.size(); ++k) sum += run.weights[k] * pw(static_cast<Eigen::Index>(k));
-        density[f] = 2 * run.state.spectrum(w[f]) * sum;
-    }
-    return spectralMoments(w, density).m0;
-}
-
-}  // namespace
-
-std::string seaStatePowerFile(const CaseModel& model, const RunResults& results, const SeaStateRun& run,
+std::string seaStatePowerFile(const CaseModel& model, const SeaStateRun& run, const SeaStateResults& r,
                               const PowerSettings& power) {
     const int p = model.control.writePrecision;
-    const GlobalLayout& layout = results.layout;
     std::string s = header("seaStatePower", "postProcessing/statistics/" + run.state.name, "power");
     s += "// oFreq mean absorbed power in the sea state: P = int 2 S(omega) sum_k w_k P1(omega, beta_k) d omega, P1 the\n"
          "// power per unit amplitude squared; J = rho g^2 int S(omega) / (2 omega) d omega, the deep-water energy flux\n"
          "// per metre of crest; captureWidth = P / J. Trapezoidal rule over the case's frequencies.\n";
     seaStateHeader(s, run);
-    const double j = seaStateEnergyFlux(model, run, power);
+    const double j = r.energyFlux;
     s += "\nenergyFlux      ";
     appendNumber(s, j, p);
     s += ";   // W/m\n";
-    for (const Absorber& a : power.absorbers) {
-        const double pm = seaStateAbsorbedPower(model, results, layout, run, a);
-        s += "\n" + a.name + "\n{\n    power           ";
+    for (std::size_t k = 0; k < power.absorbers.size(); ++k) {
+        const double pm = r.power[k];
+        s += "\n" + power.absorbers[k].name + "\n{\n    power           ";
         appendNumber(s, pm, p);
         s += ";   // W\n    captureWidth    ";
         appendNumber(s, j > 0 ? pm / j : 0.0, p);
@@ -441,82 +378,6 @@ std::string naturalFrequenciesFile(const CaseModel& model, const RunResults& res
         s += "    }\n}\n";
     }
     return s;
-}
-
-namespace {
-
-void checkStatistics(const std::vector<ResponseStatistics>& st, const std::string& what, const SeaStateRun& run,
-                     const std::function<std::string(std::size_t)>& component) {
-    for (std::size_t i = 0; i < st.size(); ++i) {
-        const ResponseStatistics& r = st[i];
-        const std::pair<const char*, double> entries[] = {{"m0", r.m.m0},
-                                                          {"m1", r.m.m1},
-                                                          {"m2", r.m.m2},
-                                                          {"m4", r.m.m4},
-                                                          {"rms", r.rms},
-                                                          {"significantAmplitude", r.significantAmplitude},
-                                                          {"significantDoubleAmplitude", r.significantDoubleAmplitude},
-                                                          {"Tz", r.tz},
-                                                          {"mostProbableMaximum", r.mostProbableMaximum}};
-        for (const auto& [key, v] : entries)
-            if (!std::isfinite(v))
-                notFinite(std::string("the statistic ") + key + " of " + what + " of " + component(i), v,
-                          " in sea state " + run.state.name);
-    }
-}
-
-}  // namespace
-
-void checkFiniteResults(const CaseModel& model, const RunResults& results, const std::vector<BodyPoint>& points,
-                        const PowerSettings& power, const std::vector<SeaStateRun>& seaStates,
-                        const NaturalFrequencies* natural) {
-    const std::vector<double>& w = model.control.frequencies;
-    const GlobalLayout& layout = results.layout;
-    const auto bodyDof = [&](std::size_t b, Eigen::Index i) {
-        return "body " + model.bodies[b].name + ", DOF " +
-               std::string(dofName(model.bodies[b].dofs[static_cast<std::size_t>(i)]));
-    };
-    static const char* axes[3] = {"x", "y", "z"};
-    for (const SeaStateRun& run : seaStates) {
-        for (Quantity q : model.control.outputs) {
-            for (std::size_t b = 0; b < model.bodies.size(); ++b)
-                checkStatistics(bodyStatistics(model, results, run, b, q), q.name(), run,
-                                [&](std::size_t i) { return bodyDof(b, static_cast<Eigen::Index>(i)); });
-            for (const BodyPoint& p : points)
-                checkStatistics(pointStatistics(model, results, run, p, q), q.name(), run,
-                                [&](std::size_t k) { return "point " + p.name + ", component " + axes[k]; });
-        }
-        for (std::size_t f = 0; f < w.size(); ++f)
-            for (std::size_t b = 0; b < model.bodies.size(); ++b)
-                for (std::size_t i = 0; i < model.bodies[b].dofs.size(); ++i) {
-                    const Eigen::Index row = results.layout.offset[b] + static_cast<Eigen::Index>(i);
-                    const double sx =
-                        responseSpectrum(results.motion[f].row(row).transpose(), run.weights, run.state.spectrum(w[f]));
-                    if (!std::isfinite(sx))
-                        notFinite("the motion spectrum of " + bodyDof(b, static_cast<Eigen::Index>(i)), sx,
-                                  " at " + formatNumber(w[f], 10) + " rad/s in sea state " + run.state.name);
-                }
-        if (model.control.has("power")) {
-            const double j = seaStateEnergyFlux(model, run, power);
-            for (const Absorber& a : power.absorbers) {
-                const double pm = seaStateAbsorbedPower(model, results, layout, run, a);
-                if (!std::isfinite(pm) || (j > 0 && !std::isfinite(pm / j)))
-                    notFinite("the power (or capture width) of absorber " + a.name, pm,
-                              " in sea state " + run.state.name);
-            }
-        }
-    }
-    if (natural)
-        for (std::size_t k = 0; k < natural->modes.size(); ++k) {
-            const NaturalMode& m = natural->modes[k];
-            const std::string mode = "natural mode " + std::to_string(k + 1);
-            if (!std::isfinite(m.frequency)) notFinite("the frequency of " + mode, m.frequency, "");
-            if (!std::isfinite(m.dampingRatio)) notFinite("the damping ratio of " + mode, m.dampingRatio, "");
-            for (Eigen::Index i = 0; i < m.shape.size(); ++i)
-                if (!std::isfinite(m.shape(i)))
-                    notFinite("the shape of " + mode + ", " + layout.labels[static_cast<std::size_t>(i)], m.shape(i),
-                              "");
-        }
 }
 
 }  // namespace ofreq

@@ -62,30 +62,33 @@ struct SeaStateRun {
     double coverage = 0;
 };
 
-// postProcessing/statistics/<seaState>/<quantity> (class responseStatistics): per body, one number per DOF of
-// m0 m1 m2 m4 rms significantAmplitude significantDoubleAmplitude Tz mostProbableMaximum.
-std::string statisticsFile(const CaseModel& model, const RunResults& results, const SeaStateRun& run, Quantity q);
+// What the statistics output computes for one sea state (functionObjects/StatisticsFunction.cpp).
+struct SeaStateResults {
+    std::vector<std::vector<std::vector<ResponseStatistics>>> bodies;  // [quantity][body][dof]
+    std::vector<std::vector<std::vector<ResponseStatistics>>> points;  // [quantity][point][component x y z]
+    std::vector<MatrixX> spectra;  // [body]: S_<dof> = sum_k w_k |X|^2 S_wave, nFrequencies x nDofs
+    double energyFlux = 0;         // with power: J = rho g^2 int S / (2 omega) d omega, W/m
+    std::vector<double> power;     // with power, [absorber]: P = int 2 S(omega) sum_k w_k P(omega, beta_k), W
+};
+
+// postProcessing/statistics/<seaState>/<quantity> (class responseStatistics) of controlDict's outputs[quantity]: per
+// body, one number per DOF of m0 m1 m2 m4 rms significantAmplitude significantDoubleAmplitude Tz
+// mostProbableMaximum.
+std::string statisticsFile(const CaseModel& model, const SeaStateRun& run, const SeaStateResults& r,
+                           std::size_t quantity);
 // postProcessing/statistics/<seaState>/point<Quantity>: the same per point, components x y z.
-std::string pointStatisticsFile(const CaseModel& model, const RunResults& results, const SeaStateRun& run,
-                                const std::vector<BodyPoint>& points, Quantity q);
+std::string pointStatisticsFile(const CaseModel& model, const SeaStateRun& run, const SeaStateResults& r,
+                                const std::vector<BodyPoint>& points, std::size_t quantity);
 // postProcessing/statistics/<seaState>/<body>.dat: one line per quantity and DOF.
-std::string statisticsTable(const CaseModel& model, const RunResults& results, const SeaStateRun& run, std::size_t body);
+std::string statisticsTable(const CaseModel& model, const SeaStateRun& run, const SeaStateResults& r, std::size_t body);
 // postProcessing/spectra/<seaState>/<body>.dat: omega, S_wave and the motion spectrum of every DOF.
-std::string spectraTable(const CaseModel& model, const RunResults& results, const SeaStateRun& run, std::size_t body);
-// postProcessing/statistics/<seaState>/power: mean absorbed power P = int 2 S(omega) sum_k w_k P(omega, beta_k),
-// the energy flux J = rho g^2 int S / (2 omega) d omega (deep water) and the capture width P / J.
-std::string seaStatePowerFile(const CaseModel& model, const RunResults& results, const SeaStateRun& run,
+std::string spectraTable(const CaseModel& model, const SeaStateRun& run, const SeaStateResults& r, std::size_t body);
+// postProcessing/statistics/<seaState>/power: the mean absorbed power P, the energy flux J (deep water) and the
+// capture width P / J.
+std::string seaStatePowerFile(const CaseModel& model, const SeaStateRun& run, const SeaStateResults& r,
                               const PowerSettings& power);
 
 // postProcessing/naturalFrequencies: class naturalFrequencies, one sub-dictionary per mode.
 std::string naturalFrequenciesFile(const CaseModel& model, const RunResults& results, const NaturalFrequencies& nf);
-
-// Every value the run will write (responses of every quantity, point responses, forces, power, statistics,
-// spectra, natural modes: whichever the case's outputs ask for) is finite; else SolveError naming the quantity,
-// the body (point, absorber) and DOF (component), and the frequency and direction or sea state. Called before
-// anything is written, so that a run whose results overflow writes nothing. `natural` may be null.
-void checkFiniteResults(const CaseModel& model, const RunResults& results, const std::vector<BodyPoint>& points,
-                        const PowerSettings& power, const std::vector<SeaStateRun>& seaStates,
-                        const NaturalFrequencies* natural);
 
 }  // namespace ofreq

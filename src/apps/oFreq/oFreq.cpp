@@ -19,6 +19,7 @@
 #include "postprocessing/Points.hpp"
 #include "functionObjects/FunctionObjects.hpp"
 #include "writers/CaseOutput.hpp"
+#include "writers/FiniteCheck.hpp"
 #include "writers/PostWriters.hpp"
 #include "writers/TimeName.hpp"
 
@@ -55,33 +56,8 @@ int run(const std::string& caseDir, unsigned threads) {
     const CaseModel model = readCase(caseDir);
     for (const std::string& n : model.notes) std::cout << n << '\n';
     for (const std::string& w : model.warnings) std::cout << "warning: " << w << '\n';
-    std::vector<SeaStateRun> seaStates;
-    if (model.control.has("statistics")) {
-        Log notes;
-        const dict::Dictionary waves =
-            parseOutputInput(caseDir, model.control, "constant/waves", "waves", "statistics");
-        for (waves::SeaState& st : waves::readSeaStates(waves, notes)) {
-            SeaStateRun run{st, waves::directionWeights(st, model.control.directions), 0.0};
-            std::vector<double> s(model.control.frequencies.size());
-            for (std::size_t f = 0; f < s.size(); ++f) s[f] = st.spectrum(model.control.frequencies[f]);
-            run.coverage = waves::frequencyCoverage(st, spectralMoments(model.control.frequencies, s).m0,
-                                                    model.control.frequencies);
-            seaStates.push_back(std::move(run));
-        }
-        notes.print(std::cout);
-        for (const SeaStateRun& r : seaStates) {
-            std::printf("sea state %s: %s; the run's frequencies hold %.4f of its m0\n", r.state.name.c_str(),
-                        r.state.spectrum.describe().c_str(), r.coverage);
-            if (r.coverage < 0.99 || r.coverage > 1.01)
-                std::printf("warning: sea state %s: the trapezoidal m0 over the run's frequencies is %.4f of Hs^2/16: the "
-                            "statistics miss part of the spectrum (give frequencies that span and resolve it)\n",
-                            r.state.name.c_str(), r.coverage);
-        }
-    }
     FunctionObjects functions(model);
     const std::vector<std::string>& names = functions.folderNames();
-    const std::vector<BodyPoint>& points = functions.shared().points;
-    const PowerSettings& power = functions.shared().power ? *functions.shared().power : PowerSettings{};
     const GlobalAssembler assembler(model);
     std::printf("ExecutionTime = %.3f s (case read)\n", since(start));
     std::cout << "global system: " << assembler.layout().size << " equations, derivative orders 0 to "
@@ -126,32 +102,21 @@ int run(const std::string& caseDir, unsigned threads) {
     std::fflush(stdout);
     functions.execute(assembler, results);
     std::vector<OutputTarget> targets = functions.targets();
-    for (const SeaStateRun& run : seaStates) {
-        OutputTarget stats{"postProcessing/statistics/" + run.state.name, {}};
-        OutputTarget spectra{"postProcessing/spectra/" + run.state.name, {}};
-        for (Quantity q : model.control.outputs) {
-            stats.files.push_back({q.name(), [&, q] { return statisticsFile(model, results, run, q); }});
-            if (!points.empty())
-                stats.files.push_back({pointResponseFileName(q), [&, q] {
-                                           return pointStatisticsFile(model, results, run, points, q);
-                                       }});
-        }
-        for (std::size_t b = 0; b < model.bodies.size(); ++b) {
-            stats.files.push_back({model.bodies[b].name + ".dat", [&, b] { return statisticsTable(model, results, run, b); }});
-            spectra.files.push_back({model.bodies[b].name + ".dat", [&, b] { return spectraTable(model, results, run, b); }});
-        }
-        if (model.control.has("power"))
-            stats.files.push_back({"power", [&] { return seaStatePowerFile(model, results, run, power); }});
-        targets.push_back(std::move(stats));
-        targets.push_back(std::move(spectra));
-    }
     if (model.control.has("naturalFrequencies"))
         targets.push_back({"postProcessing/naturalFrequencies", {{"", [&] {
                                return naturalFrequenciesFile(model, results, natural);
                            }}}});
-    // Before anything reaches the case: every value that would be written is finite.
-    checkFiniteResults(model, results, points, power, seaStates,
-                       model.control.has("naturalFrequencies") ? &natural : nullptr);
+    if (model.control.has("naturalFrequencies"))
+        for (std::size_t k = 0; k < natural.modes.size(); ++k) {
+            const NaturalMode& m = natural.modes[k];
+            const std::string mode = "natural mode " + std::to_string(k + 1);
+            if (!std::isfinite(m.frequency)) notFinite("the frequency of " + mode, m.frequency, "");
+            if (!std::isfinite(m.dampingRatio)) notFinite("the damping ratio of " + mode, m.dampingRatio, "");
+            for (Eigen::Index i = 0; i < m.shape.size(); ++i)
+                if (!std::isfinite(m.shape(i)))
+                    notFinite("the shape of " + mode + ", " + results.layout.labels[static_cast<std::size_t>(i)],
+                              m.shape(i), "");
+        }
     writeOutputs(model.caseDir, targets, log);
     std::cout << "\nwrote " << names.size() << " frequency folders";
     for (std::size_t k = names.size(); k < targets.size(); ++k) std::cout << ", " << targets[k].path;
