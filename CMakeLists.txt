@@ -98,7 +98,7 @@ add_library(ofreqFunctionObjects STATIC src/functionObjects/FunctionObjects.cpp
   src/functionObjects/StatisticsFunction.cpp)
 target_link_libraries(ofreqFunctionObjects PUBLIC ofreqWriters)
 
-add_executable(oFreq src/apps/oFreq/oFreq.cpp)
+add_executable(oFreq src/apps/oFreq/oFreq.cpp src/apps/oFreq/CommandLine.cpp src/apps/oFreq/SolveLog.cpp)
 target_link_libraries(oFreq PRIVATE ofreqSolver ofreqFunctionObjects)
 
 add_executable(oFreqDiff src/apps/oFreqDiff/oFreqDiff.cpp src/apps/oFreqDiff/ResponseSet.cpp)
