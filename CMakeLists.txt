@@ -95,7 +95,7 @@ target_link_libraries(ofreqWriters PUBLIC ofreqPost)
 add_library(ofreqFunctionObjects STATIC src/functionObjects/FunctionObjects.cpp
   src/functionObjects/ResponsesFunction.cpp src/functionObjects/PointsFunction.cpp
   src/functionObjects/ForcesFunction.cpp src/functionObjects/PowerFunction.cpp
-  src/functionObjects/StatisticsFunction.cpp)
+  src/functionObjects/StatisticsFunction.cpp src/functionObjects/NaturalFrequenciesFunction.cpp)
 target_link_libraries(ofreqFunctionObjects PUBLIC ofreqWriters)
 
 add_executable(oFreq src/apps/oFreq/oFreq.cpp src/apps/oFreq/CommandLine.cpp src/apps/oFreq/SolveLog.cpp)

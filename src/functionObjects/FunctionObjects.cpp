@@ -1,15 +1,11 @@
 #include "functionObjects/FunctionObjects.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <unordered_set>
 
 #include "writers/CaseOutput.hpp"
-#include "writers/FiniteCheck.hpp"
-#include "writers/PostWriters.hpp"
 #include "writers/TimeName.hpp"
 
 namespace ofreq {
@@ -23,6 +19,7 @@ std::unique_ptr<FunctionObject> newPoints();
 std::unique_ptr<FunctionObject> newForces();
 std::unique_ptr<FunctionObject> newPower();
 std::unique_ptr<FunctionObject> newStatistics();
+std::unique_ptr<FunctionObject> newNaturalFrequencies();
 
 namespace {
 
@@ -36,7 +33,7 @@ const FunctionObjectType functionObjectTypes[] = {
     {"forces", newForces},
     {"power", newPower},
     {"statistics", newStatistics},
-    {"naturalFrequencies", nullptr},  // not yet a function object: executed and written by FunctionObjects
+    {"naturalFrequencies", newNaturalFrequencies},
 };
 
 [[noreturn]] void unknownOutput(const std::string& name, const SourceLocation& where) {
@@ -71,7 +68,7 @@ FunctionObjects::FunctionObjects(const CaseModel& model) : model_(model) {
     }
     functions_.push_back(newResponses());
     for (const FunctionObjectType& t : functionObjectTypes)
-        if (t.make && model.control.has(t.name)) functions_.push_back(t.make());
+        if (model.control.has(t.name)) functions_.push_back(t.make());
     for (const auto& f : functions_) f->read(model, shared_);
     checkOutputFits(model, shared_.points.size());  // a run too big for the disk is refused now, not after hours
     folderNames_ = frequencyFolderNames(model.control.frequencies);
@@ -81,36 +78,12 @@ FunctionObjects::FunctionObjects(const CaseModel& model) : model_(model) {
 void FunctionObjects::execute(const GlobalAssembler& assembler, const RunResults& results) {
     run_.emplace(SolvedRun{model_, assembler, results, folderNames_});
     for (const auto& f : functions_) f->execute(*run_, shared_);
-    if (!model_.control.has("naturalFrequencies")) return;
-    natural_ = naturalFrequencies(assembler);
-    const NaturalFrequencies& natural = natural_;
-    std::printf("\nnatural frequencies (%zu modes, %d without restoring):\n", natural.modes.size(), natural.freeModes);
-    for (const std::string& n : natural.notes) std::printf("%s\n", n.c_str());
-    for (const NaturalMode& m : natural.modes)
-        std::printf("  omega = %-12.6g rad/s  T = %-10.5g s  damping ratio %-10.4g %s (%.0f%% of the potential "
-                    "energy)%s%s\n", m.frequency, 2 * std::acos(-1.0) / m.frequency, m.dampingRatio,
-                    m.dominantDof.c_str(), 100 * m.energyShare, m.note.empty() ? "" : m.converged ? "  " : "  warning: ",
-                    m.note.c_str());
-    for (std::size_t k = 0; k < natural.modes.size(); ++k) {
-        const NaturalMode& m = natural.modes[k];
-        const std::string mode = "natural mode " + std::to_string(k + 1);
-        if (!std::isfinite(m.frequency)) notFinite("the frequency of " + mode, m.frequency, "");
-        if (!std::isfinite(m.dampingRatio)) notFinite("the damping ratio of " + mode, m.dampingRatio, "");
-        for (Eigen::Index i = 0; i < m.shape.size(); ++i)
-            if (!std::isfinite(m.shape(i)))
-                notFinite("the shape of " + mode + ", " + results.layout.labels[static_cast<std::size_t>(i)],
-                          m.shape(i), "");
-    }
 }
 
 std::vector<OutputTarget> FunctionObjects::targets() const {
     std::vector<OutputTarget> targets;
     for (const std::string& n : folderNames_) targets.push_back({n, {}});
     for (const auto& f : functions_) f->write(targets);
-    if (model_.control.has("naturalFrequencies"))
-        targets.push_back({"postProcessing/naturalFrequencies", {{"", [this] {
-                               return naturalFrequenciesFile(model_, run_->results, natural_);
-                           }}}});
     return targets;
 }
 

@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "functionObjects/FunctionObject.hpp"
-#include "postprocessing/NaturalFrequencies.hpp"
 
 namespace ofreq {
 
@@ -34,8 +33,7 @@ private:
     const CaseModel& model_;
     std::vector<std::unique_ptr<FunctionObject>> functions_;
     SharedResults shared_;
-    std::optional<SolvedRun> run_;
-    NaturalFrequencies natural_;  // not yet a function object  // what the function objects executed on, until they are written
+    std::optional<SolvedRun> run_;  // what the function objects executed on, until they are written
     std::vector<std::string> folderNames_;
 };
 
