@@ -50,6 +50,8 @@ private:
 
 }  // namespace
 
-std::unique_ptr<FunctionObject> newForces() { return std::make_unique<ForcesFunction>(); }
+std::unique_ptr<FunctionObject> newForces() {
+    return std::make_unique<ForcesFunction>();
+}
 
 }  // namespace ofreq

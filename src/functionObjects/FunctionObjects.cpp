@@ -39,7 +39,8 @@ const FunctionObjectType functionObjectTypes[] = {
 [[noreturn]] void unknownOutput(const std::string& name, const SourceLocation& where) {
     std::string expected = "motion, velocity, acceleration, derivative<N> (N = 3 to 99)";
     const std::size_t n = std::size(functionObjectTypes);
-    for (std::size_t k = 0; k < n; ++k) expected += (k + 1 < n ? ", " : " or ") + std::string(functionObjectTypes[k].name);
+    for (std::size_t k = 0; k < n; ++k)
+        expected += (k + 1 < n ? ", " : " or ") + std::string(functionObjectTypes[k].name);
     throw InputError(where, "found the unknown output '" + name + "', expected " + expected);
 }
 

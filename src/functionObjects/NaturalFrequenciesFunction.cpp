@@ -21,10 +21,15 @@ public:
                     natural.freeModes);
         for (const std::string& n : natural.notes) std::printf("%s\n", n.c_str());
         for (const NaturalMode& m : natural.modes)
-            std::printf("  omega = %-12.6g rad/s  T = %-10.5g s  damping ratio %-10.4g %s (%.0f%% of the potential "
-                        "energy)%s%s\n", m.frequency, 2 * std::acos(-1.0) / m.frequency, m.dampingRatio,
-                        m.dominantDof.c_str(), 100 * m.energyShare,
-                        m.note.empty() ? "" : m.converged ? "  " : "  warning: ", m.note.c_str());
+            std::printf(
+                "  omega = %-12.6g rad/s  T = %-10.5g s  damping ratio %-10.4g %s (%.0f%% of the potential "
+                "energy)%s%s\n",
+                m.frequency, 2 * std::acos(-1.0) / m.frequency, m.dampingRatio, m.dominantDof.c_str(),
+                100 * m.energyShare,
+                m.note.empty() ? ""
+                : m.converged  ? "  "
+                               : "  warning: ",
+                m.note.c_str());
         for (std::size_t k = 0; k < natural.modes.size(); ++k) {
             const NaturalMode& m = natural.modes[k];
             const std::string mode = "natural mode " + std::to_string(k + 1);
@@ -38,9 +43,8 @@ public:
     }
 
     void write(std::vector<OutputTarget>& targets) const override {
-        targets.push_back({"postProcessing/naturalFrequencies", {{"", [this] {
-                               return naturalFrequenciesFile(run_->model, run_->results, natural_);
-                           }}}});
+        targets.push_back({"postProcessing/naturalFrequencies",
+                           {{"", [this] { return naturalFrequenciesFile(run_->model, run_->results, natural_); }}}});
     }
 
 private:
@@ -50,6 +54,8 @@ private:
 
 }  // namespace
 
-std::unique_ptr<FunctionObject> newNaturalFrequencies() { return std::make_unique<NaturalFrequenciesFunction>(); }
+std::unique_ptr<FunctionObject> newNaturalFrequencies() {
+    return std::make_unique<NaturalFrequenciesFunction>();
+}
 
 }  // namespace ofreq

@@ -68,6 +68,8 @@ private:
 
 }  // namespace
 
-std::unique_ptr<FunctionObject> newPoints() { return std::make_unique<PointsFunction>(); }
+std::unique_ptr<FunctionObject> newPoints() {
+    return std::make_unique<PointsFunction>();
+}
 
 }  // namespace ofreq

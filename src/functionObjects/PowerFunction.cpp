@@ -48,9 +48,8 @@ public:
                                             return powerFile(model, power_, absorbed[f], f, names[f]);
                                         }});
         for (std::size_t k = 0; k < power_.absorbers.size(); ++k)
-            table.files.push_back({power_.absorbers[k].name + ".dat", [this, &model, &absorbed, k] {
-                                       return powerTable(model, power_, absorbed, k);
-                                   }});
+            table.files.push_back({power_.absorbers[k].name + ".dat",
+                                   [this, &model, &absorbed, k] { return powerTable(model, power_, absorbed, k); }});
         targets.push_back(std::move(table));
     }
 
@@ -62,6 +61,8 @@ private:
 
 }  // namespace
 
-std::unique_ptr<FunctionObject> newPower() { return std::make_unique<PowerFunction>(); }
+std::unique_ptr<FunctionObject> newPower() {
+    return std::make_unique<PowerFunction>();
+}
 
 }  // namespace ofreq

@@ -52,6 +52,8 @@ private:
 
 }  // namespace
 
-std::unique_ptr<FunctionObject> newResponses() { return std::make_unique<ResponsesFunction>(); }
+std::unique_ptr<FunctionObject> newResponses() {
+    return std::make_unique<ResponsesFunction>();
+}
 
 }  // namespace ofreq

@@ -23,8 +23,8 @@ std::vector<double> spectrumOf(const CaseModel& model, const SeaStateRun& run, S
     return s;
 }
 
-std::vector<ResponseStatistics> bodyStatistics(const CaseModel& model, const RunResults& results, const SeaStateRun& run,
-                                               std::size_t b, Quantity q) {
+std::vector<ResponseStatistics> bodyStatistics(const CaseModel& model, const RunResults& results,
+                                               const SeaStateRun& run, std::size_t b, Quantity q) {
     std::vector<ResponseStatistics> out;
     const Eigen::Index o = results.layout.offset[b];
     for (std::size_t i = 0; i < model.bodies[b].dofs.size(); ++i) {
@@ -116,9 +116,10 @@ public:
             std::printf("sea state %s: %s; the run's frequencies hold %.4f of its m0\n", r.state.name.c_str(),
                         r.state.spectrum.describe().c_str(), r.coverage);
             if (r.coverage < 0.99 || r.coverage > 1.01)
-                std::printf("warning: sea state %s: the trapezoidal m0 over the run's frequencies is %.4f of Hs^2/16: the "
-                            "statistics miss part of the spectrum (give frequencies that span and resolve it)\n",
-                            r.state.name.c_str(), r.coverage);
+                std::printf(
+                    "warning: sea state %s: the trapezoidal m0 over the run's frequencies is %.4f of Hs^2/16: the "
+                    "statistics miss part of the spectrum (give frequencies that span and resolve it)\n",
+                    r.state.name.c_str(), r.coverage);
         }
     }
 
@@ -137,12 +138,13 @@ public:
             OutputTarget stats{"postProcessing/statistics/" + run.state.name, {}};
             OutputTarget spectra{"postProcessing/spectra/" + run.state.name, {}};
             for (std::size_t k = 0; k < model.control.outputs.size(); ++k) {
-                stats.files.push_back(
-                    {model.control.outputs[k].name(), [&model, &run, &r, k] { return statisticsFile(model, run, r, k); }});
+                stats.files.push_back({model.control.outputs[k].name(),
+                                       [&model, &run, &r, k] { return statisticsFile(model, run, r, k); }});
                 if (!shared.points.empty())
-                    stats.files.push_back({pointResponseFileName(model.control.outputs[k]), [&model, &run, &r, &shared, k] {
-                                               return pointStatisticsFile(model, run, r, shared.points, k);
-                                           }});
+                    stats.files.push_back(
+                        {pointResponseFileName(model.control.outputs[k]), [&model, &run, &r, &shared, k] {
+                             return pointStatisticsFile(model, run, r, shared.points, k);
+                         }});
             }
             for (std::size_t b = 0; b < model.bodies.size(); ++b) {
                 const std::string table = model.bodies[b].name + ".dat";
@@ -171,7 +173,8 @@ private:
             r.points.emplace_back();
             for (std::size_t b = 0; b < model.bodies.size(); ++b) {
                 r.bodies[k].push_back(bodyStatistics(model, solved.results, run, b, q));
-                checkStatistics(r.bodies[k][b], q.name(), run, [&](std::size_t i) { return bodyDof(model.bodies[b], i); });
+                checkStatistics(r.bodies[k][b], q.name(), run,
+                                [&](std::size_t i) { return bodyDof(model.bodies[b], i); });
             }
             for (std::size_t p = 0; p < shared.points.size(); ++p) {
                 r.points[k].push_back(pointStatistics(model, run, shared.pointValues[k][p]));
@@ -181,8 +184,8 @@ private:
             }
         }
         for (std::size_t b = 0; b < model.bodies.size(); ++b)
-            r.spectra.push_back(MatrixX(static_cast<Eigen::Index>(w.size()),
-                                        static_cast<Eigen::Index>(model.bodies[b].dofs.size())));
+            r.spectra.push_back(
+                MatrixX(static_cast<Eigen::Index>(w.size()), static_cast<Eigen::Index>(model.bodies[b].dofs.size())));
         for (std::size_t f = 0; f < w.size(); ++f)
             for (std::size_t b = 0; b < model.bodies.size(); ++b)
                 for (std::size_t i = 0; i < model.bodies[b].dofs.size(); ++i) {
@@ -213,6 +216,8 @@ private:
 
 }  // namespace
 
-std::unique_ptr<FunctionObject> newStatistics() { return std::make_unique<StatisticsFunction>(); }
+std::unique_ptr<FunctionObject> newStatistics() {
+    return std::make_unique<StatisticsFunction>();
+}
 
 }  // namespace ofreq

@@ -355,7 +355,7 @@ namespace {
 
 // What oFreq writes of a run whose outputs are response quantities alone: the function objects of the model's
 // outputs executed on `results`, written in one transaction.
-void writeCaseOutput(const CaseModel& m, const RunResults& results) {
+void writeThroughFunctionObjects(const CaseModel& m, const RunResults& results) {
     FunctionObjects functions(m);
     const GlobalAssembler assembler(m);
     functions.execute(assembler, results);
@@ -393,7 +393,7 @@ TEST(WritersCaseOutput, ReplacesFrequencyFoldersAndWritesTables) {
     earlierRun(dir);
     const CaseModel m = twoBodyModel(dir.path());
     const RunResults r = twoBodyResults();
-    writeCaseOutput(m, r);
+    writeThroughFunctionObjects(m, r);
 
     for (const char* q : {"motion", "velocity", "acceleration"}) {
         for (const char* f : {"0.5", "2"}) {
@@ -421,7 +421,7 @@ TEST(WritersCaseOutput, ReplacesFrequencyFoldersAndWritesTables) {
     // A re-run replaces again.
     RunResults r2 = twoBodyResults();
     r2.motion[0](0, 0) = Complex(42, 0);
-    writeCaseOutput(m, r2);
+    writeThroughFunctionObjects(m, r2);
     const dict::Dictionary d = dict::parseFile(dir.path(), "0.5/motion", "motion");
     EXPECT_EQ(readValue(d, "float")[0][0], Complex(42, 0));
     EXPECT_FALSE(stagingLeft(dir.path()));
@@ -433,7 +433,7 @@ TEST(WritersCaseOutput, AFailureLeavesTheCaseAsItWas) {
     earlierRun(dir);
     testsupport::writeFile(dir / "postProcessing", "not a folder\n");
     const CaseModel m = twoBodyModel(dir.path());
-    EXPECT_THROW(writeCaseOutput(m, twoBodyResults()), std::runtime_error);
+    EXPECT_THROW(writeThroughFunctionObjects(m, twoBodyResults()), std::runtime_error);
     expectEarlierRunUntouched(dir);
     EXPECT_EQ(testsupport::readFile(dir / "postProcessing"), "not a folder\n");
 }
@@ -444,7 +444,7 @@ TEST(WritersCaseOutput, AFailureWhileWritingLeavesNothingBehind) {
     earlierRun(dir);
     CaseModel m = twoBodyModel(dir.path());
     m.bodies[1].name = std::string(300, 'x');
-    EXPECT_THROW(writeCaseOutput(m, twoBodyResults()), std::runtime_error);
+    EXPECT_THROW(writeThroughFunctionObjects(m, twoBodyResults()), std::runtime_error);
     expectEarlierRunUntouched(dir);
     EXPECT_FALSE(fs::exists(dir / "postProcessing"));
 }
@@ -461,4 +461,44 @@ TEST(WritersFunctionObjects, AnUnknownOutputIsAnErrorAtItsLine) {
     EXPECT_EQ(e.where().firstLine, 5);
     EXPECT_CONTAINS(e.what(), "found the unknown output 'speed', expected motion, velocity, acceleration, "
                               "derivative<N> (N = 3 to 99), points, forces, power, statistics or naturalFrequencies");
+}
+
+TEST(WritersFunctionObjects, TheTableOrdersTheTargetsAndEachOutputWritesWhatItComputed) {
+    // outputs lists forces before points: the targets follow the table (responses, points, forces), not controlDict.
+    TempDir dir;
+    testsupport::writeFile(dir / "constant/points", "bow { body float; position (1 0 0); }\n");
+    CaseModel m = twoBodyModel(dir.path());
+    Log log;
+    m.control = readControl(dict::parseString("frequencies (0.5 2);\ndirections (0 45);\n"
+                                              "outputs (motion velocity acceleration forces points);\n",
+                                              "system/controlDict", "controlDict"),
+                            log);
+    FunctionObjects functions(m);
+    const GlobalAssembler assembler(m);
+    const RunResults r = twoBodyResults();
+    functions.execute(assembler, r);
+    const std::vector<OutputTarget> targets = functions.targets();
+    std::vector<std::string> paths;
+    for (const OutputTarget& t : targets) paths.push_back(t.path);
+    EXPECT_EQ(paths, (std::vector<std::string>{"0.5", "2", "postProcessing/motion", "postProcessing/velocity",
+                                               "postProcessing/acceleration", "postProcessing/points/motion",
+                                               "postProcessing/points/velocity", "postProcessing/points/acceleration",
+                                               "postProcessing/forces"}));
+    std::vector<std::string> files;
+    for (const OutputFile& f : targets[0].files) files.push_back(f.name);
+    EXPECT_EQ(files, (std::vector<std::string>{"motion", "velocity", "acceleration", "pointMotion", "pointVelocity",
+                                               "pointAcceleration", "forces"}));
+    // The bow, 1 m ahead of the float's reference point: x_p = xi + theta x (1 0 0) = (surge, 0, heave - pitch);
+    // at 0.5 rad/s, direction 0: surge 1+2i, heave -3, pitch 0.25i (twoBodyResults).
+    const dict::Dictionary d = dict::parseString(targets[0].files[3].text(), "0.5/pointMotion", "pointMotion");
+    EXPECT_NO_THROW(d.checkClass("pointResponse"));
+    const auto rows = readValue(d, "bow");
+    ASSERT_EQ(rows.size(), 2u);
+    ASSERT_EQ(rows[0].size(), 3u);
+    expectClose(rows[0][0], Complex(1, 2), "bow x");
+    expectClose(rows[0][1], Complex(0, 0), "bow y");
+    expectClose(rows[0][2], Complex(-3, -0.25), "bow z");
+    // Its velocity: i omega times that.
+    const dict::Dictionary v = dict::parseString(targets[0].files[4].text(), "0.5/pointVelocity", "pointVelocity");
+    expectClose(readValue(v, "bow")[0][2], 0.5 * I * Complex(-3, -0.25), "bow z velocity");
 }

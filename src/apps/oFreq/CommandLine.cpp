@@ -43,8 +43,10 @@ std::optional<Options> parseOptions(int argc, char** argv, int& status) {
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "-help" || a == "--help" || a == "-h" || a == "-version" || a == "--version") {
-            if (a == "-version" || a == "--version") std::cout << "oFreq " << OFREQ_VERSION << '\n';
-            else std::cout << usage;
+            if (a == "-version" || a == "--version")
+                std::cout << "oFreq " << OFREQ_VERSION << '\n';
+            else
+                std::cout << usage;
             status = 0;
             return std::nullopt;
         }
@@ -59,7 +61,9 @@ std::optional<Options> parseOptions(int argc, char** argv, int& status) {
             continue;
         }
         std::cerr << "oFreq: error: "
-                  << (a == "-case" ? "-case needs a directory" : a == "-threads" ? "-threads needs a number" : "unknown option " + a)
+                  << (a == "-case"      ? "-case needs a directory"
+                      : a == "-threads" ? "-threads needs a number"
+                                        : "unknown option " + a)
                   << " (oFreq -help lists the options)\n";
         return std::nullopt;
     }

@@ -16,8 +16,10 @@ void logSolution(const CaseModel& model, double omega, const Solution& s, const 
         "%.1e\n",
         omega, model.control.directions.size(), s.rcond, s.condition, s.backwardError);
     if (s.rcond < limits.warn)
-        std::printf("warning: the equation of motion at omega = %.10g rad/s is ill-conditioned (rcond %.3e < 1e-8):"
-                    " its motions may carry large round-off\n", omega, s.rcond);
+        std::printf(
+            "warning: the equation of motion at omega = %.10g rad/s is ill-conditioned (rcond %.3e < 1e-8):"
+            " its motions may carry large round-off\n",
+            omega, s.rcond);
     if (s.condition > limits.conditionWarn) {
         std::string dofs;
         for (const std::string& d : s.sensitiveDofs) dofs += " " + d;
@@ -32,7 +34,8 @@ void logSolution(const CaseModel& model, double omega, const Solution& s, const 
 
 RunResults solveAndLog(const CaseModel& model, const GlobalAssembler& assembler, unsigned threads) {
     std::cout << "global system: " << assembler.layout().size << " equations, derivative orders 0 to "
-              << assembler.maxOrder() << "; solving on " << threads << (threads == 1 ? " thread" : " threads") << "\n\n";
+              << assembler.maxOrder() << "; solving on " << threads << (threads == 1 ? " thread" : " threads")
+              << "\n\n";
     RunResults results;
     results.layout = assembler.layout();
     results.motion.reserve(model.control.frequencies.size());
