@@ -74,6 +74,23 @@ bool numberName(const std::string& n) {
     return !n.empty() && r.ec == std::errc() && r.ptr == n.data() + n.size() && std::isfinite(v);
 }
 
+// The folders of postProcessing/points, statistics and spectra, each offered to `consider` with what oFreq writes
+// there.
+template <class Consider>
+void considerGroups(const fs::path& caseDir, Consider consider) {
+    std::error_code ec;
+    for (const char* group : {"points", "statistics", "spectra"}) {
+        const std::string g = std::string("postProcessing/") + group;
+        if (!realFolder(caseDir / g)) continue;
+        for (const fs::directory_entry& e : fs::directory_iterator(caseDir / g, ec)) {
+            const std::string rel = g + "/" + e.path().filename().string();
+            if (group == std::string("statistics")) consider(rel, true, {"responseStatistics", "seaStatePower"}, rel);
+            else if (group == std::string("spectra") || quantityFolderName(e.path().filename().string()))
+                consider(rel, true, {}, "");
+        }
+    }
+}
+
 }  // namespace
 
 std::vector<std::string> staleOutputs(const fs::path& caseDir, const std::vector<OutputTarget>& targets) {
@@ -96,16 +113,7 @@ std::vector<std::string> staleOutputs(const fs::path& caseDir, const std::vector
         const std::string n = e.path().filename().string();
         if (quantityFolderName(n) || n == "forces" || n == "power") consider("postProcessing/" + n, true, {}, "");
     }
-    for (const char* group : {"points", "statistics", "spectra"}) {
-        const std::string g = std::string("postProcessing/") + group;
-        if (!realFolder(caseDir / g)) continue;
-        for (const fs::directory_entry& e : fs::directory_iterator(caseDir / g, ec)) {
-            const std::string rel = g + "/" + e.path().filename().string();
-            if (group == std::string("statistics")) consider(rel, true, {"responseStatistics", "seaStatePower"}, rel);
-            else if (group == std::string("spectra") || quantityFolderName(e.path().filename().string()))
-                consider(rel, true, {}, "");
-        }
-    }
+    considerGroups(caseDir, consider);
     const std::string natural = "postProcessing/naturalFrequencies";
     std::error_code fec;
     if (!written.count(natural) && fs::symlink_status(caseDir / natural, fec).type() == fs::file_type::regular &&
