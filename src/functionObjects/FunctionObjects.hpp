@@ -16,6 +16,9 @@ public:
     // response quantity nor in the table, at its line of controlDict), then refuses, before anything is solved, a
     // run too big for the disk or whose output folders are links out of the case.
     explicit FunctionObjects(const CaseModel& model);
+    // The function objects hold pointers to what they share and the files' text functions to them: not copied.
+    FunctionObjects(const FunctionObjects&) = delete;
+    FunctionObjects& operator=(const FunctionObjects&) = delete;
 
     // Executes each on the solved run (`results` must outlive write).
     void execute(const GlobalAssembler& assembler, const RunResults& results);
@@ -26,8 +29,6 @@ public:
 
     // The targets of every output: the frequency folders first (one per frequency), then the postProcessing ones.
     std::vector<OutputTarget> targets() const;
-    const std::vector<std::string>& folderNames() const { return folderNames_; }
-    const SharedResults& shared() const { return shared_; }
 
 private:
     const CaseModel& model_;
