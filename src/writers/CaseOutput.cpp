@@ -74,29 +74,24 @@ bool numberName(const std::string& n) {
     return !n.empty() && r.ec == std::errc() && r.ptr == n.data() + n.size() && std::isfinite(v);
 }
 
-}  // namespace
-
-std::vector<OutputTarget> responseTargets(const CaseModel& model, const RunResults& results,
-                                          const std::vector<std::string>& folderNames) {
-    std::vector<OutputTarget> targets;
-    for (std::size_t f = 0; f < folderNames.size(); ++f) {
-        OutputTarget t{folderNames[f], {}};
-        for (Quantity q : model.control.outputs)
-            t.files.push_back({q.name(), [&model, &results, f, q, name = folderNames[f]] {
-                                   return responseFile(model, results, f, q, name);
-                               }});
-        targets.push_back(std::move(t));
+// The folders of postProcessing/points, statistics and spectra, each offered to `consider` with what oFreq writes
+// there.
+template <class Consider>
+void considerGroups(const fs::path& caseDir, Consider consider) {
+    std::error_code ec;
+    for (const char* group : {"points", "statistics", "spectra"}) {
+        const std::string g = std::string("postProcessing/") + group;
+        if (!realFolder(caseDir / g)) continue;
+        for (const fs::directory_entry& e : fs::directory_iterator(caseDir / g, ec)) {
+            const std::string rel = g + "/" + e.path().filename().string();
+            if (group == std::string("statistics")) consider(rel, true, {"responseStatistics", "seaStatePower"}, rel);
+            else if (group == std::string("spectra") || quantityFolderName(e.path().filename().string()))
+                consider(rel, true, {}, "");
+        }
     }
-    for (Quantity q : model.control.outputs) {
-        OutputTarget t{"postProcessing/" + q.name(), {}};
-        for (std::size_t b = 0; b < model.bodies.size(); ++b)
-            t.files.push_back({model.bodies[b].name + ".dat", [&model, &results, b, q] {
-                                   return responseTable(model, results, b, q);
-                               }});
-        targets.push_back(std::move(t));
-    }
-    return targets;
 }
+
+}  // namespace
 
 std::vector<std::string> staleOutputs(const fs::path& caseDir, const std::vector<OutputTarget>& targets) {
     std::set<std::string> written;
@@ -118,16 +113,7 @@ std::vector<std::string> staleOutputs(const fs::path& caseDir, const std::vector
         const std::string n = e.path().filename().string();
         if (quantityFolderName(n) || n == "forces" || n == "power") consider("postProcessing/" + n, true, {}, "");
     }
-    for (const char* group : {"points", "statistics", "spectra"}) {
-        const std::string g = std::string("postProcessing/") + group;
-        if (!realFolder(caseDir / g)) continue;
-        for (const fs::directory_entry& e : fs::directory_iterator(caseDir / g, ec)) {
-            const std::string rel = g + "/" + e.path().filename().string();
-            if (group == std::string("statistics")) consider(rel, true, {"responseStatistics", "seaStatePower"}, rel);
-            else if (group == std::string("spectra") || quantityFolderName(e.path().filename().string()))
-                consider(rel, true, {}, "");
-        }
-    }
+    considerGroups(caseDir, consider);
     const std::string natural = "postProcessing/naturalFrequencies";
     std::error_code fec;
     if (!written.count(natural) && fs::symlink_status(caseDir / natural, fec).type() == fs::file_type::regular &&
@@ -208,10 +194,6 @@ void checkOutputFits(const CaseModel& model, std::size_t points) {
         std::to_string(model.control.directions.size()) + " directions), but the case's file system has " +
         (noRoom ? sizeText(freeBytes) + " free" : std::to_string(fs.f_favail) + " free files") +
         ": give fewer frequencies or directions in system/controlDict, or make room (nothing was solved)");
-}
-
-void writeCaseOutput(const CaseModel& model, const RunResults& results, const std::vector<std::string>& folderNames) {
-    writeOutputs(model.caseDir, responseTargets(model, results, folderNames));
 }
 
 }  // namespace ofreq

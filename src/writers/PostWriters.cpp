@@ -2,9 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 
-#include "core/Errors.hpp"
 #include "core/NumberFormat.hpp"
 
 namespace ofreq {
@@ -16,19 +14,6 @@ std::string header(const char* cls, const std::string& location, const std::stri
            ";\n    location    \"" + location + "\";\n    object      " + object + ";\n}\n";
 }
 
-MatrixXc pointValues(const CaseModel& model, const RunResults& results, const BodyPoint& p, std::size_t f, Quantity q) {
-    const Body& body = model.bodies[p.body];
-    const MatrixXc& x = results.motion[f];
-    return q.factor(model.control.frequencies[f]) *
-           pointResponse(p, body, x.middleRows(results.bodyOffset[p.body], static_cast<Eigen::Index>(body.dofs.size())));
-}
-
-GlobalLayout layoutOf(const CaseModel& model, const RunResults& results) {
-    GlobalLayout l = globalLayout(model);
-    l.offset = results.bodyOffset;
-    return l;
-}
-
 void dofsLine(std::string& s, const Body& body) {
     s += "    dofs    (";
     for (std::size_t i = 0; i < body.dofs.size(); ++i) {
@@ -38,20 +23,14 @@ void dofsLine(std::string& s, const Body& body) {
     s += ");\n";
 }
 
-// Every category of a body's forces, in file order, with its name.
-template <class Visit>
-void eachCategory(const BodyForces& f, Visit visit) {
-    visit("userActive", "", f.userActive);
-    for (const NamedForce& r : f.userReactive) visit("userReactive", r.name, r.value);
-    for (const NamedForce& c : f.crossBody) visit("crossBody", c.name + "/" + c.linkedBody, c.value);
-    visit("excitation", "", f.excitation);
-    visit("radiation", "", f.radiation);
-    visit("hydrostatic", "", f.hydrostatic);
-    visit("inertial", "", f.inertial);
-    visit("sum", "", f.sum);
-}
-
 }  // namespace
+
+MatrixXc pointValues(const CaseModel& model, const RunResults& results, const BodyPoint& p, std::size_t f, Quantity q) {
+    const Body& body = model.bodies[p.body];
+    const MatrixXc& x = results.motion[f];
+    return q.factor(model.control.frequencies[f]) *
+           pointResponse(p, body, x.middleRows(results.layout.offset[p.body], static_cast<Eigen::Index>(body.dofs.size())));
+}
 
 std::string pointResponseFileName(Quantity q) {
     std::string n = q.name();
@@ -59,8 +38,9 @@ std::string pointResponseFileName(Quantity q) {
     return "point" + n;
 }
 
-std::string pointResponseFile(const CaseModel& model, const RunResults& results, const std::vector<BodyPoint>& points,
-                              std::size_t f, Quantity q, const std::string& timeName) {
+std::string pointResponseFile(const CaseModel& model, const std::vector<BodyPoint>& points,
+                              const std::vector<std::vector<MatrixXc>>& values, std::size_t f, Quantity q,
+                              const std::string& timeName) {
     const int p = model.control.writePrecision;
     std::string s = header("pointResponse", timeName, pointResponseFileName(q));
     s += "// oFreq " + q.name() + " of points, x_p = xi + theta x (p - referencePoint), per unit wave amplitude,\n"
@@ -68,20 +48,21 @@ std::string pointResponseFile(const CaseModel& model, const RunResults& results,
     s += q.translationUnits();
     s += ".\n";
     appendFrequencyAndDirections(s, model, model.control.frequencies[f]);
-    for (const BodyPoint& bp : points) {
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const BodyPoint& bp = points[i];
         s += "\n" + bp.name + "\n{\n    body    " + model.bodies[bp.body].name + ";\n    position (";
         for (int k = 0; k < 3; ++k) {
             if (k) s += ' ';
             appendNumber(s, bp.position(k), 17);
         }
         s += ");\n    dofs    (x y z);\n    value\n";
-        appendValueRows(s, pointValues(model, results, bp, f, q), p, "    ");
+        appendValueRows(s, values[i][f], p, "    ");
         s += ";\n}\n";
     }
     return s;
 }
 
-std::string pointTable(const CaseModel& model, const RunResults& results, const BodyPoint& bp, Quantity q) {
+std::string pointTable(const CaseModel& model, const BodyPoint& bp, const std::vector<MatrixXc>& values, Quantity q) {
     const int p = model.control.writePrecision;
     std::string s = "# oFreq " + q.name() + " of point " + bp.name + " on body " + model.bodies[bp.body].name +
                     ", per unit wave amplitude; time dependence exp(+i omega t)\n# " +
@@ -91,7 +72,7 @@ std::string pointTable(const CaseModel& model, const RunResults& results, const 
                     q.translationUnit() + "]\n";
     static const char* names[3] = {"x", "y", "z"};
     for (std::size_t f = 0; f < model.control.frequencies.size(); ++f) {
-        const MatrixXc v = pointValues(model, results, bp, f, q);
+        const MatrixXc& v = values[f];
         for (Eigen::Index j = 0; j < v.cols(); ++j)
             for (int k = 0; k < 3; ++k)
                 appendTableRow(s, model.control.frequencies[f], model.control.directions[static_cast<std::size_t>(j)],
@@ -100,17 +81,17 @@ std::string pointTable(const CaseModel& model, const RunResults& results, const 
     return s;
 }
 
-std::string forcesFile(const CaseModel& model, const RunResults& results, std::size_t f, const std::string& timeName) {
+std::string forcesFile(const CaseModel& model, const std::vector<BodyForces>& forces, std::size_t f,
+                       const std::string& timeName) {
     const int p = model.control.writePrecision;
     const double omega = model.control.frequencies[f];
-    const GlobalLayout layout = layoutOf(model, results);
     std::string s = header("bodyForces", timeName, "forces");
     s += "// oFreq forces on each body by category, per unit wave amplitude, time dependence exp(+i omega t):\n"
          "// forces in N/m, moments in N m/m, about the body's referencePoint. Reactive terms exert\n"
          "// -sum_v (i omega)^v K_v X, the inertial (d'Alembert) force is omega^2 M X; `sum` is zero to round-off.\n";
     appendFrequencyAndDirections(s, model, omega);
     for (std::size_t b = 0; b < model.bodies.size(); ++b) {
-        const BodyForces bf = bodyForces(model, layout, b, omega, results.motion[f]);
+        const BodyForces& bf = forces[b];
         s += "\n" + model.bodies[b].name + "\n{\n";
         dofsLine(s, model.bodies[b]);
         std::string open;  // the sub-dictionary (userReactive, crossBody) being written
@@ -140,9 +121,8 @@ std::string forcesFile(const CaseModel& model, const RunResults& results, std::s
     return s;
 }
 
-std::string forcesTable(const CaseModel& model, const RunResults& results, std::size_t b) {
+std::string forcesTable(const CaseModel& model, const std::vector<std::vector<BodyForces>>& forces, std::size_t b) {
     const int p = model.control.writePrecision;
-    const GlobalLayout layout = layoutOf(model, results);
     const Body& body = model.bodies[b];
     std::string s = "# oFreq forces on body " + body.name + " by category, per unit wave amplitude; exp(+i omega t)\n"
                     "# forces in N/m, moments in N m/m, about the referencePoint; label = category[/force[/linkedBody]]:dof\n"
@@ -150,7 +130,7 @@ std::string forcesTable(const CaseModel& model, const RunResults& results, std::
                     "imag[N/m|N*m/m]\n";
     for (std::size_t f = 0; f < model.control.frequencies.size(); ++f) {
         const double omega = model.control.frequencies[f];
-        const BodyForces bf = bodyForces(model, layout, b, omega, results.motion[f]);
+        const BodyForces& bf = forces[f][b];
         for (std::size_t j = 0; j < model.control.directions.size(); ++j)
             eachCategory(bf, [&](const char* category, const std::string& name, const MatrixXc& v) {
                 const std::string prefix = std::string(category) + (name.empty() ? "" : "/" + name) + ":";
@@ -162,19 +142,18 @@ std::string forcesTable(const CaseModel& model, const RunResults& results, std::
     return s;
 }
 
-std::string powerFile(const CaseModel& model, const RunResults& results, const PowerSettings& power, std::size_t f,
-                      const std::string& timeName) {
+std::string powerFile(const CaseModel& model, const PowerSettings& power, const std::vector<VectorX>& absorbed,
+                      std::size_t f, const std::string& timeName) {
     const int p = model.control.writePrecision;
     const double omega = model.control.frequencies[f];
-    const GlobalLayout layout = layoutOf(model, results);
     std::string s = header("absorbedPower", timeName, "power");
     s += "// oFreq mean absorbed power of each absorber of constant/power, P = -1/2 Re sum conj(V) . F over its forces,\n"
          "// in W per (m of wave amplitude)^2, one value per direction; captureWidth = P / J (m), J = rho g^2 / (4 omega)\n"
          "// the deep-water energy flux of a unit-amplitude wave.\n";
     appendFrequencyAndDirections(s, model, omega);
-    for (const Absorber& a : power.absorbers) {
-        const VectorX pw = absorbedPower(model, layout, a, omega, results.motion[f]);
-        s += "\n" + a.name + "\n{\n    power           (";
+    for (std::size_t k = 0; k < power.absorbers.size(); ++k) {
+        const VectorX& pw = absorbed[k];
+        s += "\n" + power.absorbers[k].name + "\n{\n    power           (";
         for (Eigen::Index j = 0; j < pw.size(); ++j) {
             if (j) s += ' ';
             appendNumber(s, pw(j), p);
@@ -189,9 +168,9 @@ std::string powerFile(const CaseModel& model, const RunResults& results, const P
     return s;
 }
 
-std::string powerTable(const CaseModel& model, const RunResults& results, const PowerSettings& power, std::size_t k) {
+std::string powerTable(const CaseModel& model, const PowerSettings& power,
+                       const std::vector<std::vector<VectorX>>& absorbed, std::size_t k) {
     const int p = model.control.writePrecision;
-    const GlobalLayout layout = layoutOf(model, results);
     const Absorber& a = power.absorbers[k];
     std::string s = "# oFreq mean absorbed power of " + a.name + " (forces";
     for (const std::string& f : a.forces) s += " " + f;
@@ -202,7 +181,7 @@ std::string powerTable(const CaseModel& model, const RunResults& results, const 
     s += "\n# omega[rad/s] direction[deg] power[W/m^2] captureWidth[m]\n";
     for (std::size_t f = 0; f < model.control.frequencies.size(); ++f) {
         const double omega = model.control.frequencies[f];
-        const VectorX pw = absorbedPower(model, layout, a, omega, results.motion[f]);
+        const VectorX& pw = absorbed[f][k];
         for (Eigen::Index j = 0; j < pw.size(); ++j) {
             appendNumber(s, omega, 17);
             s += ' ';
@@ -218,41 +197,6 @@ std::string powerTable(const CaseModel& model, const RunResults& results, const 
 }
 
 namespace {
-
-// The spectrum of one response series (rows of `series(f)` are the directions) at every frequency of the run.
-template <class Series>
-std::vector<double> spectrumOf(const CaseModel& model, const SeaStateRun& run, Series series) {
-    std::vector<double> s(model.control.frequencies.size());
-    for (std::size_t f = 0; f < s.size(); ++f)
-        s[f] = responseSpectrum(series(f), run.weights, run.state.spectrum(model.control.frequencies[f]));
-    return s;
-}
-
-std::vector<ResponseStatistics> bodyStatistics(const CaseModel& model, const RunResults& results, const SeaStateRun& run,
-                                               std::size_t b, Quantity q) {
-    std::vector<ResponseStatistics> out;
-    const Eigen::Index o = results.bodyOffset[b];
-    for (std::size_t i = 0; i < model.bodies[b].dofs.size(); ++i) {
-        const auto s = spectrumOf(model, run, [&](std::size_t f) {
-            return VectorXc(q.factor(model.control.frequencies[f]) *
-                            results.motion[f].row(o + static_cast<Eigen::Index>(i)).transpose());
-        });
-        out.push_back(responseStatistics(spectralMoments(model.control.frequencies, s), run.state.duration));
-    }
-    return out;
-}
-
-std::vector<ResponseStatistics> pointStatistics(const CaseModel& model, const RunResults& results, const SeaStateRun& run,
-                                                const BodyPoint& p, Quantity q) {
-    std::vector<MatrixXc> values(model.control.frequencies.size());
-    for (std::size_t f = 0; f < values.size(); ++f) values[f] = pointValues(model, results, p, f, q);
-    std::vector<ResponseStatistics> out;
-    for (Eigen::Index k = 0; k < 3; ++k) {
-        const auto s = spectrumOf(model, run, [&](std::size_t f) { return VectorXc(values[f].row(k).transpose()); });
-        out.push_back(responseStatistics(spectralMoments(model.control.frequencies, s), run.state.duration));
-    }
-    return out;
-}
 
 void seaStateHeader(std::string& s, const SeaStateRun& run) {
     s += "// sea state " + run.state.name + ": " + run.state.spectrum.describe() + "; heading ";
@@ -292,7 +236,8 @@ void statisticsEntries(std::string& s, const std::vector<ResponseStatistics>& st
 
 }  // namespace
 
-std::string statisticsFile(const CaseModel& model, const RunResults& results, const SeaStateRun& run, Quantity q) {
+std::string statisticsFile(const CaseModel& model, const SeaStateRun& run, const SeaStateResults& r, std::size_t k) {
+    const Quantity q = model.control.outputs[k];
     std::string s = header("responseStatistics", "postProcessing/statistics/" + run.state.name, q.name());
     s += "// oFreq statistics of " + q.name() + " (" + q.meaning() + ") in the sea state: rms and amplitudes in\n"
          "// the response's own units (the RAO's " + q.units() + ", times metres of wave), m_n in their squares\n"
@@ -301,26 +246,28 @@ std::string statisticsFile(const CaseModel& model, const RunResults& results, co
     for (std::size_t b = 0; b < model.bodies.size(); ++b) {
         s += "\n" + model.bodies[b].name + "\n{\n";
         dofsLine(s, model.bodies[b]);
-        statisticsEntries(s, bodyStatistics(model, results, run, b, q), model.control.writePrecision);
+        statisticsEntries(s, r.bodies[k][b], model.control.writePrecision);
         s += "}\n";
     }
     return s;
 }
 
-std::string pointStatisticsFile(const CaseModel& model, const RunResults& results, const SeaStateRun& run,
-                                const std::vector<BodyPoint>& points, Quantity q) {
+std::string pointStatisticsFile(const CaseModel& model, const SeaStateRun& run, const SeaStateResults& r,
+                                const std::vector<BodyPoint>& points, std::size_t k) {
+    const Quantity q = model.control.outputs[k];
     std::string s = header("responseStatistics", "postProcessing/statistics/" + run.state.name, pointResponseFileName(q));
     s += "// oFreq statistics of the points' " + q.name() + " along global x y z\n";
     seaStateHeader(s, run);
-    for (const BodyPoint& p : points) {
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const BodyPoint& p = points[i];
         s += "\n" + p.name + "\n{\n    body    " + model.bodies[p.body].name + ";\n    dofs    (x y z);\n";
-        statisticsEntries(s, pointStatistics(model, results, run, p, q), model.control.writePrecision);
+        statisticsEntries(s, r.points[k][i], model.control.writePrecision);
         s += "}\n";
     }
     return s;
 }
 
-std::string statisticsTable(const CaseModel& model, const RunResults& results, const SeaStateRun& run, std::size_t b) {
+std::string statisticsTable(const CaseModel& model, const SeaStateRun& run, const SeaStateResults& r, std::size_t b) {
     const int p = model.control.writePrecision;
     std::string s = "# oFreq statistics of body " + model.bodies[b].name + " in sea state " + run.state.name + ": " +
                     run.state.spectrum.describe() +
@@ -328,8 +275,9 @@ std::string statisticsTable(const CaseModel& model, const RunResults& results, c
                     "m/s^2 or rad/s^2 (acceleration), m/s^N or rad/s^N (derivativeN)\n# quantity dof m0[u^2] "
                     "m1[u^2*rad/s] m2[u^2*(rad/s)^2] m4[u^2*(rad/s)^4] rms[u] significantAmplitude[u] "
                     "significantDoubleAmplitude[u] Tz[s] mostProbableMaximum[u]\n";
-    for (Quantity q : model.control.outputs) {
-        const auto st = bodyStatistics(model, results, run, b, q);
+    for (std::size_t k = 0; k < model.control.outputs.size(); ++k) {
+        const Quantity q = model.control.outputs[k];
+        const std::vector<ResponseStatistics>& st = r.bodies[k][b];
         for (std::size_t i = 0; i < st.size(); ++i) {
             s += q.name() + " " + std::string(dofName(model.bodies[b].dofs[i]));
             for (double v : {st[i].m.m0, st[i].m.m1, st[i].m.m2, st[i].m.m4, st[i].rms, st[i].significantAmplitude,
@@ -343,7 +291,7 @@ std::string statisticsTable(const CaseModel& model, const RunResults& results, c
     return s;
 }
 
-std::string spectraTable(const CaseModel& model, const RunResults& results, const SeaStateRun& run, std::size_t b) {
+std::string spectraTable(const CaseModel& model, const SeaStateRun& run, const SeaStateResults& r, std::size_t b) {
     const int p = model.control.writePrecision;
     const Body& body = model.bodies[b];
     std::string s = "# oFreq motion spectra of body " + body.name + " in sea state " + run.state.name + ": " +
@@ -356,7 +304,6 @@ std::string spectraTable(const CaseModel& model, const RunResults& results, cons
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t c) {
         return model.control.frequencies[a] < model.control.frequencies[c];
     });
-    const Eigen::Index o = results.bodyOffset[b];
     for (std::size_t f : order) {
         const double omega = model.control.frequencies[f];
         const double sw = run.state.spectrum(omega);
@@ -365,56 +312,28 @@ std::string spectraTable(const CaseModel& model, const RunResults& results, cons
         appendNumber(s, sw, p);
         for (std::size_t i = 0; i < body.dofs.size(); ++i) {
             s += ' ';
-            appendNumber(s, responseSpectrum(results.motion[f].row(o + static_cast<Eigen::Index>(i)).transpose(), run.weights, sw), p);
+            appendNumber(s, r.spectra[b](static_cast<Eigen::Index>(f), static_cast<Eigen::Index>(i)), p);
         }
         s += '\n';
     }
     return s;
 }
 
-namespace {
-
-// J = rho g^2 int S(omega) / (2 omega) d omega, W/m.
-double seaStateEnergyFlux(const CaseModel& model, const SeaStateRun& run, const PowerSettings& power) {
-    const std::vector<double>& w = model.control.frequencies;
-    std::vector<double> flux(w.size());
-    for (std::size_t f = 0; f < w.size(); ++f)
-        flux[f] = w[f] > 0 ? power.rho * power.g * power.g * run.state.spectrum(w[f]) / (2 * w[f]) : 0.0;
-    return spectralMoments(w, flux).m0;
-}
-
-// P = int 2 S(omega) sum_k w_k P1(omega, beta_k) d omega, W.
-double seaStateAbsorbedPower(const CaseModel& model, const RunResults& results, const GlobalLayout& layout,
-                             const SeaStateRun& run, const Absorber& a) {
-    const std::vector<double>& w = model.control.frequencies;
-    std::vector<double> density(w.size());
-    for (std::size_t f = 0; f < w.size(); ++f) {
-        const VectorX pw = absorbedPower(model, layout, a, w[f], results.motion[f]);
-        double sum = 0;
-        for (std::size_t k = 0; k < run.weights.size(); ++k) sum += run.weights[k] * pw(static_cast<Eigen::Index>(k));
-        density[f] = 2 * run.state.spectrum(w[f]) * sum;
-    }
-    return spectralMoments(w, density).m0;
-}
-
-}  // namespace
-
-std::string seaStatePowerFile(const CaseModel& model, const RunResults& results, const SeaStateRun& run,
+std::string seaStatePowerFile(const CaseModel& model, const SeaStateRun& run, const SeaStateResults& r,
                               const PowerSettings& power) {
     const int p = model.control.writePrecision;
-    const GlobalLayout layout = layoutOf(model, results);
     std::string s = header("seaStatePower", "postProcessing/statistics/" + run.state.name, "power");
     s += "// oFreq mean absorbed power in the sea state: P = int 2 S(omega) sum_k w_k P1(omega, beta_k) d omega, P1 the\n"
          "// power per unit amplitude squared; J = rho g^2 int S(omega) / (2 omega) d omega, the deep-water energy flux\n"
          "// per metre of crest; captureWidth = P / J. Trapezoidal rule over the case's frequencies.\n";
     seaStateHeader(s, run);
-    const double j = seaStateEnergyFlux(model, run, power);
+    const double j = r.energyFlux;
     s += "\nenergyFlux      ";
     appendNumber(s, j, p);
     s += ";   // W/m\n";
-    for (const Absorber& a : power.absorbers) {
-        const double pm = seaStateAbsorbedPower(model, results, layout, run, a);
-        s += "\n" + a.name + "\n{\n    power           ";
+    for (std::size_t k = 0; k < power.absorbers.size(); ++k) {
+        const double pm = r.power[k];
+        s += "\n" + power.absorbers[k].name + "\n{\n    power           ";
         appendNumber(s, pm, p);
         s += ";   // W\n    captureWidth    ";
         appendNumber(s, j > 0 ? pm / j : 0.0, p);
@@ -452,147 +371,13 @@ std::string naturalFrequenciesFile(const CaseModel& model, const RunResults& res
             s += "); value (";
             for (std::size_t i = 0; i < body.dofs.size(); ++i) {
                 if (i) s += ' ';
-                appendNumber(s, m.shape(results.bodyOffset[b] + static_cast<Eigen::Index>(i)), p);
+                appendNumber(s, m.shape(results.layout.offset[b] + static_cast<Eigen::Index>(i)), p);
             }
             s += "); }\n";
         }
         s += "    }\n}\n";
     }
     return s;
-}
-
-namespace {
-
-// Where a value that is not finite was found, for the message: what, of which body (point, absorber) and DOF
-// (component), at which frequency and direction.
-[[noreturn]] void notFinite(const std::string& what, double value, const std::string& at) {
-    std::string shown = std::isnan(value) ? "nan" : value > 0 ? "inf" : "-inf";
-    throw SolveError("found a value that is not finite (" + shown + ") in " + what + at +
-                     ", expected finite results: the result overflows the range of double precision (a high "
-                     "derivative order at a high frequency, a point far from its body, a response at an undamped "
-                     "resonance?); nothing was written");
-}
-
-std::string atFrequency(double omega, double direction) {
-    return " at " + formatNumber(omega, 10) + " rad/s, direction " + formatNumber(direction, 10) + " deg";
-}
-
-// The first entry of `values` (rows: DOFs or components, columns: directions) that is not finite, or none.
-template <class Name>
-void checkValues(const Eigen::Ref<const MatrixXc>& values, const CaseModel& model, double omega, Name name) {
-    if (values.allFinite()) return;
-    for (Eigen::Index j = 0; j < values.cols(); ++j)
-        for (Eigen::Index i = 0; i < values.rows(); ++i) {
-            const Complex z = values(i, j);
-            if (!std::isfinite(z.real()) || !std::isfinite(z.imag()))
-                notFinite(name(i), std::isfinite(z.real()) ? z.imag() : z.real(),
-                          atFrequency(omega, model.control.directions[static_cast<std::size_t>(j)]));
-        }
-}
-
-void checkStatistics(const std::vector<ResponseStatistics>& st, const std::string& what, const SeaStateRun& run,
-                     const std::function<std::string(std::size_t)>& component) {
-    for (std::size_t i = 0; i < st.size(); ++i) {
-        const ResponseStatistics& r = st[i];
-        const std::pair<const char*, double> entries[] = {{"m0", r.m.m0},
-                                                          {"m1", r.m.m1},
-                                                          {"m2", r.m.m2},
-                                                          {"m4", r.m.m4},
-                                                          {"rms", r.rms},
-                                                          {"significantAmplitude", r.significantAmplitude},
-                                                          {"significantDoubleAmplitude", r.significantDoubleAmplitude},
-                                                          {"Tz", r.tz},
-                                                          {"mostProbableMaximum", r.mostProbableMaximum}};
-        for (const auto& [key, v] : entries)
-            if (!std::isfinite(v))
-                notFinite(std::string("the statistic ") + key + " of " + what + " of " + component(i), v,
-                          " in sea state " + run.state.name);
-    }
-}
-
-}  // namespace
-
-void checkFiniteResults(const CaseModel& model, const RunResults& results, const std::vector<BodyPoint>& points,
-                        const PowerSettings& power, const std::vector<SeaStateRun>& seaStates,
-                        const NaturalFrequencies* natural) {
-    const std::vector<double>& w = model.control.frequencies;
-    const GlobalLayout layout = layoutOf(model, results);
-    const auto bodyDof = [&](std::size_t b, Eigen::Index i) {
-        return "body " + model.bodies[b].name + ", DOF " +
-               std::string(dofName(model.bodies[b].dofs[static_cast<std::size_t>(i)]));
-    };
-    static const char* axes[3] = {"x", "y", "z"};
-    for (std::size_t f = 0; f < w.size(); ++f) {
-        for (Quantity q : model.control.outputs) {
-            const MatrixXc v = q.factor(w[f]) * results.motion[f];
-            for (std::size_t b = 0; b < model.bodies.size(); ++b)
-                checkValues(v.middleRows(results.bodyOffset[b], static_cast<Eigen::Index>(model.bodies[b].dofs.size())),
-                            model, w[f], [&](Eigen::Index i) { return q.name() + " of " + bodyDof(b, i); });
-            for (const BodyPoint& p : points)
-                checkValues(pointValues(model, results, p, f, q), model, w[f], [&](Eigen::Index k) {
-                    return q.name() + " of point " + p.name + " (body " + model.bodies[p.body].name +
-                           "), component " + axes[k];
-                });
-        }
-        if (model.control.extra.forces)
-            for (std::size_t b = 0; b < model.bodies.size(); ++b)
-                eachCategory(bodyForces(model, layout, b, w[f], results.motion[f]),
-                             [&](const char* category, const std::string& name, const MatrixXc& v) {
-                                 checkValues(v, model, w[f], [&](Eigen::Index i) {
-                                     return "the forces (" + std::string(category) + (name.empty() ? "" : " " + name) +
-                                            ") on " + bodyDof(b, i);
-                                 });
-                             });
-        if (model.control.extra.power)
-            for (const Absorber& a : power.absorbers) {
-                const VectorX pw = absorbedPower(model, layout, a, w[f], results.motion[f]);
-                const double flux = w[f] > 0 ? energyFlux(power, w[f]) : 0.0;
-                for (Eigen::Index j = 0; j < pw.size(); ++j)
-                    if (!std::isfinite(pw(j)) || (flux > 0 && !std::isfinite(pw(j) / flux)))
-                        notFinite("the power (or capture width) of absorber " + a.name, pw(j) / (flux > 0 ? flux : 1.0),
-                                  atFrequency(w[f], model.control.directions[static_cast<std::size_t>(j)]));
-            }
-    }
-    for (const SeaStateRun& run : seaStates) {
-        for (Quantity q : model.control.outputs) {
-            for (std::size_t b = 0; b < model.bodies.size(); ++b)
-                checkStatistics(bodyStatistics(model, results, run, b, q), q.name(), run,
-                                [&](std::size_t i) { return bodyDof(b, static_cast<Eigen::Index>(i)); });
-            for (const BodyPoint& p : points)
-                checkStatistics(pointStatistics(model, results, run, p, q), q.name(), run,
-                                [&](std::size_t k) { return "point " + p.name + ", component " + axes[k]; });
-        }
-        for (std::size_t f = 0; f < w.size(); ++f)
-            for (std::size_t b = 0; b < model.bodies.size(); ++b)
-                for (std::size_t i = 0; i < model.bodies[b].dofs.size(); ++i) {
-                    const Eigen::Index row = results.bodyOffset[b] + static_cast<Eigen::Index>(i);
-                    const double sx =
-                        responseSpectrum(results.motion[f].row(row).transpose(), run.weights, run.state.spectrum(w[f]));
-                    if (!std::isfinite(sx))
-                        notFinite("the motion spectrum of " + bodyDof(b, static_cast<Eigen::Index>(i)), sx,
-                                  " at " + formatNumber(w[f], 10) + " rad/s in sea state " + run.state.name);
-                }
-        if (model.control.extra.power) {
-            const double j = seaStateEnergyFlux(model, run, power);
-            for (const Absorber& a : power.absorbers) {
-                const double pm = seaStateAbsorbedPower(model, results, layout, run, a);
-                if (!std::isfinite(pm) || (j > 0 && !std::isfinite(pm / j)))
-                    notFinite("the power (or capture width) of absorber " + a.name, pm,
-                              " in sea state " + run.state.name);
-            }
-        }
-    }
-    if (natural)
-        for (std::size_t k = 0; k < natural->modes.size(); ++k) {
-            const NaturalMode& m = natural->modes[k];
-            const std::string mode = "natural mode " + std::to_string(k + 1);
-            if (!std::isfinite(m.frequency)) notFinite("the frequency of " + mode, m.frequency, "");
-            if (!std::isfinite(m.dampingRatio)) notFinite("the damping ratio of " + mode, m.dampingRatio, "");
-            for (Eigen::Index i = 0; i < m.shape.size(); ++i)
-                if (!std::isfinite(m.shape(i)))
-                    notFinite("the shape of " + mode + ", " + layout.labels[static_cast<std::size_t>(i)], m.shape(i),
-                              "");
-        }
 }
 
 }  // namespace ofreq
