@@ -55,6 +55,11 @@ bool looksNumeric(const std::string& t) {
     return lower == "nan" || lower == "inf" || lower == "infinity";
 }
 
+// 'NAME (x y z)': a -referencePoint value that starts with a body's name (given once per body).
+bool namedPoint(const std::vector<std::string>& tokens) {
+    return !tokens.empty() && tokens.front() != "(" && !looksNumeric(tokens.front());
+}
+
 bool finiteNumber(const std::string& s, double& v) {
     return parseNumber(s, v) && std::isfinite(v);
 }
@@ -285,7 +290,7 @@ std::vector<ReferencePoint> parsePointList(const std::string& text, const std::s
     };
     std::vector<ReferencePoint> out;
     std::string name;
-    if (!t.empty() && t[0] != "(" && !looksNumeric(t[0])) name = t[k++];
+    if (namedPoint(t)) name = t[k++];
     if (!name.empty() || t.size() == 3 || (t.size() == 5 && t[0] == "(")) {  // one point
         out.push_back({name, point(k < t.size() && t[k] == "(")});
     } else {
@@ -321,8 +326,7 @@ void setInput(ImporterCommandLine& cl, const ImporterSpec& spec, const std::stri
 // 'NAME (x y z)' is given once per body; every other option once (a repeat was silently last-wins).
 void seenOnce(OptionsGivenOnce& once, const std::string& a, const std::string& value) {
     if (a != "-referencePoint" && a != "-referencePoints") return once.seen(a, value);
-    const std::vector<std::string> t = listTokens(value);
-    if (t.empty() || t.front() == "(" || looksNumeric(t.front())) once.seen("-referencePoint", value, a);
+    if (!namedPoint(listTokens(value))) once.seen("-referencePoint", value, a);
 }
 
 }  // namespace

@@ -2,10 +2,20 @@
 
 namespace ofreq {
 
+namespace {
+
+// The orders with names of their own: the outputs word and the meaning of each.
+struct Named {
+    const char* name;
+    const char* meaning;
+};
+constexpr Named named[] = {{"motion", "X"}, {"velocity", "i omega X"}, {"acceleration", "-omega^2 X"}};
+
+}  // namespace
+
 std::optional<Quantity> Quantity::parse(std::string_view w) {
-    if (w == "motion") return motion;
-    if (w == "velocity") return velocity;
-    if (w == "acceleration") return acceleration;
+    for (int v = 0; v < 3; ++v)
+        if (w == named[v].name) return Quantity(v);
     constexpr std::string_view prefix = "derivative";
     if (w.size() <= prefix.size() || w.size() > prefix.size() + 2 || w.substr(0, prefix.size()) != prefix ||
         w[prefix.size()] == '0')
@@ -20,29 +30,11 @@ std::optional<Quantity> Quantity::parse(std::string_view w) {
 }
 
 std::string Quantity::name() const {
-    switch (order_) {
-        case 0:
-            return "motion";
-        case 1:
-            return "velocity";
-        case 2:
-            return "acceleration";
-        default:
-            return "derivative" + std::to_string(order_);
-    }
+    return order_ < 3 ? named[order_].name : "derivative" + std::to_string(order_);
 }
 
 std::string Quantity::meaning() const {
-    switch (order_) {
-        case 0:
-            return "X";
-        case 1:
-            return "i omega X";
-        case 2:
-            return "-omega^2 X";
-        default:
-            return "(i omega)^" + std::to_string(order_) + " X";
-    }
+    return order_ < 3 ? named[order_].meaning : "(i omega)^" + std::to_string(order_) + " X";
 }
 
 std::string Quantity::unit(const char* base) const {

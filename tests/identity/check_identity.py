@@ -94,7 +94,7 @@ def main():
     ap.add_argument("--write", action="store_true", help="write manifest.json from these runs")
     a = ap.parse_args()
     with open(os.path.join(HERE, "identity.yaml")) as f:
-        runs = yaml.safe_load(f)["runs"]
+        runs = all_runs = yaml.safe_load(f)["runs"]
     if a.only:
         unknown = set(a.only) - {r["name"] for r in runs}
         if unknown:
@@ -125,7 +125,7 @@ def main():
         else:
             print(f"ok   {run['name']}: {len(expected)} files byte-identical")
     if a.write:
-        names = {r["name"] for r in yaml.safe_load(open(os.path.join(HERE, "identity.yaml")))["runs"]}
+        names = {r["name"] for r in all_runs}
         manifest = {k: v for k, v in manifest.items() if k in names}
         with open(MANIFEST, "w") as f:
             json.dump(manifest, f, indent=1, sort_keys=True)
