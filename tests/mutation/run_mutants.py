@@ -51,7 +51,9 @@ def sync_tree(dst, patches):
         os.makedirs(os.path.join(dst, rel), exist_ok=True)
         for f in files:
             a, b = os.path.join(folder, f), os.path.join(dst, rel, f)
-            if os.path.islink(a) or not os.path.isfile(a):
+            # In a git worktree .git is a file pointing at the main repository; copied, it would make the scratch
+            # copy's `git apply` work on that repository instead.
+            if (rel == "." and f == ".git") or os.path.islink(a) or not os.path.isfile(a):
                 continue
             with open(a, "rb") as fa:
                 data = fa.read()
