@@ -263,43 +263,81 @@ std::vector<std::string> parseNameList(const std::string& text, const std::strin
     return names;
 }
 
-// '((x y z) ...)' (the bodies in order), '(x y z)' or 'x y z' (one point), or 'NAME (x y z)' / 'NAME x y z'.
-std::vector<ReferencePoint> parsePointList(const std::string& text, const std::string& option) {
-    const std::vector<std::string> t = listTokens(text);
-    const auto bad = [&]() {
+namespace {
+
+// The tokens of a -referencePoint value, read left to right into points of three numbers each.
+class PointTokens {
+public:
+    PointTokens(const std::string& text, const std::string& option)
+        : text_(text), option_(option), t_(listTokens(text)) {}
+
+    [[noreturn]] void bad() const {
         std::size_t numbers = 0;
-        for (const std::string& w : t) numbers += w != "(" && w != ")" && looksNumeric(w);
-        optionError(option, "found " + std::to_string(numbers) + " numbers in '" + quoteInput(text) +
-                                "', expected x y z per body: '((x y z) ...)', '(x y z)' or 'NAME (x y z)' (m)");
-    };
-    std::size_t k = 0;
-    const auto number = [&]() {
-        double v = 0;
-        if (k >= t.size() || t[k] == "(" || t[k] == ")") bad();
-        if (!finiteNumber(t[k], v))
-            optionError(option, "found '" + quoteInput(t[k]) + "', expected a finite number (m)");
-        ++k;
-        return v;
-    };
-    const auto point = [&](bool parenthesised) {
-        if (parenthesised && (k >= t.size() || t[k++] != "(")) bad();
+        for (const std::string& w : t_) numbers += w != "(" && w != ")" && looksNumeric(w);
+        optionError(option_, "found " + std::to_string(numbers) + " numbers in '" + quoteInput(text_) +
+                                 "', expected x y z per body: '((x y z) ...)', '(x y z)' or 'NAME (x y z)' (m)");
+    }
+
+    const std::vector<std::string>& tokens() const { return t_; }
+    bool at(const char* token) const { return k_ < t_.size() && t_[k_] == token; }
+    bool atEnd() const { return k_ == t_.size(); }
+    void seek(std::size_t k) { k_ = k; }
+    std::size_t position() const { return k_; }
+    const std::string& take() { return t_[k_++]; }
+
+    Vector3 point(bool parenthesised) {
+        if (parenthesised) expect("(");
         Vector3 p;
         for (int c = 0; c < 3; ++c) p[c] = number();
-        if (parenthesised && (k >= t.size() || t[k++] != ")")) bad();
+        if (parenthesised) expect(")");
         return p;
-    };
-    std::vector<ReferencePoint> out;
-    std::string name;
-    if (namedPoint(t)) name = t[k++];
-    if (!name.empty() || t.size() == 3 || (t.size() == 5 && t[0] == "(")) {  // one point
-        out.push_back({name, point(k < t.size() && t[k] == "(")});
-    } else {
-        if (t.size() < 2 || t.front() != "(" || t.back() != ")") bad();
-        for (k = 1; k + 1 < t.size();) out.push_back({"", point(true)});
-        if (out.empty() || k + 1 != t.size()) bad();  // the outer ')' is the last token, after whole points
-        k = t.size();
     }
-    if (k != t.size()) bad();
+
+private:
+    void expect(const char* token) {
+        if (!at(token)) bad();
+        ++k_;
+    }
+
+    double number() {
+        double v = 0;
+        if (k_ >= t_.size() || t_[k_] == "(" || t_[k_] == ")") bad();
+        if (!finiteNumber(t_[k_], v))
+            optionError(option_, "found '" + quoteInput(t_[k_]) + "', expected a finite number (m)");
+        ++k_;
+        return v;
+    }
+
+    const std::string& text_;
+    const std::string& option_;
+    std::vector<std::string> t_;
+    std::size_t k_ = 0;
+};
+
+// '((x y z) ...)': one point per body, in the order of the bodies.
+std::vector<ReferencePoint> pointPerBody(PointTokens& p) {
+    const std::vector<std::string>& t = p.tokens();
+    if (t.size() < 2 || t.front() != "(" || t.back() != ")") p.bad();
+    std::vector<ReferencePoint> out;
+    for (p.seek(1); p.position() + 1 < t.size();) out.push_back({"", p.point(true)});
+    if (out.empty() || p.position() + 1 != t.size()) p.bad();  // the outer ')' is the last token, after whole points
+    p.seek(t.size());
+    return out;
+}
+
+}  // namespace
+
+// '((x y z) ...)' (the bodies in order), '(x y z)' or 'x y z' (one point), or 'NAME (x y z)' / 'NAME x y z'.
+std::vector<ReferencePoint> parsePointList(const std::string& text, const std::string& option) {
+    PointTokens p(text, option);
+    const std::vector<std::string>& t = p.tokens();
+    std::vector<ReferencePoint> out;
+    const std::string name = namedPoint(t) ? p.take() : std::string();
+    if (!name.empty() || t.size() == 3 || (t.size() == 5 && t[0] == "("))  // one point
+        out.push_back({name, p.point(p.at("("))});
+    else
+        out = pointPerBody(p);
+    if (!p.atEnd()) p.bad();
     return out;
 }
 

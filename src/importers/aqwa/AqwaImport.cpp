@@ -60,12 +60,8 @@ std::vector<std::size_t> directionOrder(const AqwaListing& l, const TextFile& f)
     return order;
 }
 
-}  // namespace
-
-ImportedCase convertAqwaListing(const AqwaListing& l, const TextFile& f, const std::string& bodyName,
-                                const std::string& fileLabel, Log& log) {
-    ImportedCase out;
-    const SourceLocation file{f.name(), 0, 0, ""};
+// The listing's constants and mass properties as oFreq needs them: positive, and a symmetric inertia tensor.
+void checkListing(const AqwaListing& l, const SourceLocation& file) {
     if (!(l.rho > 0)) throw InputError(file, "found DENSITY OF WATER " + num(l.rho) + ", expected a positive density");
     if (!(l.g > 0))
         throw InputError(file, "found ACCELERATION DUE TO GRAVITY " + num(l.g) + ", expected a positive value");
@@ -77,41 +73,30 @@ ImportedCase convertAqwaListing(const AqwaListing& l, const TextFile& f, const s
                          "found an unsymmetric INERTIA MATRIX, expected the symmetric inertia tensor about the CoG");
     for (double w : l.frequencies)
         if (!(w > 0)) throw InputError(file, "found the frequency " + num(w) + " rad/s, expected frequencies > 0");
+}
 
-    const std::vector<std::size_t> fo = frequencyOrder(l, f), dorder = directionOrder(l, f);
-    const std::size_t nf = fo.size(), nd = dorder.size();
-    const Vector3 cog = l.centreOfGravity;
+// The excitation at direction d, 6 x frequencies in the order fo, converted to oFreq's convention.
+MatrixXc excitationAt(const AqwaListing& l, std::size_t d, const std::vector<std::size_t>& fo) {
+    MatrixXc e(6, static_cast<Eigen::Index>(fo.size()));
+    for (std::size_t j = 0; j < fo.size(); ++j) {
+        const std::size_t k = fo[j];
+        const double wavenumber = waveNumber(l.frequencies[k], l.waterDepth, l.g);
+        for (int i = 0; i < 6; ++i)
+            e(i, static_cast<Eigen::Index>(j)) = aqwaToOFreq(l.excitationAmplitude[d][k][i], l.excitationPhase[d][k][i],
+                                                             wavenumber, l.centreOfGravity, l.directions[d]);
+    }
+    return e;
+}
 
-    HydroDatabase db;
-    db.name = bodyName;
-    db.dofs = {Dof::surge, Dof::sway, Dof::heave, Dof::roll, Dof::pitch, Dof::yaw};
-    db.referencePoint = cog;
-    db.hydrostaticStiffness = l.stiffness;
-    for (std::size_t k : fo) {
-        db.frequencies.push_back(l.frequencies[k]);
-        db.addedMass.emplace_back(l.addedMass[k]);
-        db.damping.emplace_back(l.damping[k]);
-    }
-    for (std::size_t d : dorder) {
-        db.directions.push_back(l.directions[d]);
-        MatrixXc e(6, static_cast<Eigen::Index>(nf));
-        for (std::size_t j = 0; j < nf; ++j) {
-            const std::size_t k = fo[j];
-            const double wavenumber = waveNumber(l.frequencies[k], l.waterDepth, l.g);
-            for (int i = 0; i < 6; ++i)
-                e(i, static_cast<Eigen::Index>(j)) = aqwaToOFreq(
-                    l.excitationAmplitude[d][k][i], l.excitationPhase[d][k][i], wavenumber, cog, l.directions[d]);
-        }
-        db.excitation.push_back(std::move(e));
-    }
-    db.metadata = {
+std::vector<std::string> metadata(const AqwaListing& l, const std::string& fileLabel) {
+    return {
         "program " + quote("ANSYS AQWA-LINE"),
         "file " + quote(fileLabel),
         "structure 1",
         "rho " + num(l.rho),
         "g " + num(l.g),
         "waterDepth " + num(l.waterDepth),
-        "referencePoint " + vec(cog),
+        "referencePoint " + vec(l.centreOfGravity),
         "referencePointIs " +
             quote("the structure's centre of gravity (the listing's matrices are with respect to it)"),
         "timeConvention " + quote("exp(-i omega t) in the listing (phases are lags, X = A exp(+i p)); converted to "
@@ -121,34 +106,68 @@ ImportedCase convertAqwaListing(const AqwaListing& l, const TextFile& f, const s
                   "F = A exp(-i p) exp(-i k (xG cos(beta) + yG sin(beta))), k from omega^2 = g k tanh(k h)"),
         "headings " + quote("unchanged: the direction the waves travel, from +x towards +y, degrees"),
     };
-    out.databases.push_back(std::move(db));
+}
+
+// The hydroData of structure 1, about its CoG, frequencies increasing and directions sorted.
+HydroDatabase database(const AqwaListing& l, const TextFile& f, const std::string& bodyName,
+                       const std::string& fileLabel) {
+    const std::vector<std::size_t> fo = frequencyOrder(l, f), dorder = directionOrder(l, f);
+    HydroDatabase db;
+    db.name = bodyName;
+    db.dofs = {Dof::surge, Dof::sway, Dof::heave, Dof::roll, Dof::pitch, Dof::yaw};
+    db.referencePoint = l.centreOfGravity;
+    db.hydrostaticStiffness = l.stiffness;
+    for (std::size_t k : fo) {
+        db.frequencies.push_back(l.frequencies[k]);
+        db.addedMass.emplace_back(l.addedMass[k]);
+        db.damping.emplace_back(l.damping[k]);
+    }
+    for (std::size_t d : dorder) {
+        db.directions.push_back(l.directions[d]);
+        db.excitation.push_back(excitationAt(l, d, fo));
+    }
+    db.metadata = metadata(l, fileLabel);
+    return db;
+}
+
+void logConversion(const AqwaListing& l, const HydroDatabase& db, Log& log) {
+    const std::size_t nf = db.frequencies.size(), nd = db.directions.size();
+    log.note("environment: rho " + num(l.rho) + " kg/m^3, g " + num(l.g) + " m/s^2, water depth " + num(l.waterDepth) +
+             " m");
+    log.note("structure 1: mass " + num(l.mass) + " kg, CoG " + vec(l.centreOfGravity) + " m, Ixx Iyy Izz " +
+             num(l.inertia(0, 0)) + " " + num(l.inertia(1, 1)) + " " + num(l.inertia(2, 2)) + " kg m^2");
+    log.note(std::to_string(nf) + " frequencies from " + num(db.frequencies.front()) + " to " +
+             num(db.frequencies.back()) + " rad/s" +
+             (nf > 1 && l.frequencies[0] > l.frequencies[1] ? " (listed decreasing, sorted)" : ""));
+    std::string dirs;
+    for (double d : db.directions) dirs += " " + num(d);
+    log.note(std::to_string(nd) + " directions (degrees):" + dirs);
+    log.note("read the stiffness matrix, " + std::to_string(nf) + " added mass and damping matrices and the " +
+             "total (Froude-Krylov + diffraction) excitation, all with respect to the CoG");
+    log.note(
+        "converted the excitation from exp(-i omega t) (phase lags) to exp(+i omega t), and its phase "
+        "reference from the CoG to the global origin (finite depth " +
+        num(l.waterDepth) + " m)");
+}
+
+}  // namespace
+
+ImportedCase convertAqwaListing(const AqwaListing& l, const TextFile& f, const std::string& bodyName,
+                                const std::string& fileLabel, Log& log) {
+    checkListing(l, {f.name(), 0, 0, ""});
+    ImportedCase out;
+    out.databases.push_back(database(l, f, bodyName, fileLabel));
 
     ImportedBody b;
     b.name = bodyName;
     b.mass = l.mass;
     b.inertia = 0.5 * (l.inertia + l.inertia.transpose());
-    b.centreOfMass = cog;
-    b.referencePoint = cog;
+    b.centreOfMass = l.centreOfGravity;
+    b.referencePoint = l.centreOfGravity;
     b.hydroBody = bodyName;
     b.comment = "AQWA-LINE " + fileLabel + ", structure 1: mass properties; motions solved at the CoG";
     out.bodies.push_back(std::move(b));
-
-    log.note("environment: rho " + num(l.rho) + " kg/m^3, g " + num(l.g) + " m/s^2, water depth " +
-                      num(l.waterDepth) + " m");
-    log.note("structure 1: mass " + num(l.mass) + " kg, CoG " + vec(cog) + " m, Ixx Iyy Izz " +
-                      num(l.inertia(0, 0)) + " " + num(l.inertia(1, 1)) + " " + num(l.inertia(2, 2)) + " kg m^2");
-    log.note(std::to_string(nf) + " frequencies from " + num(out.databases[0].frequencies.front()) +
-                      " to " + num(out.databases[0].frequencies.back()) + " rad/s" +
-                      (nf > 1 && l.frequencies[0] > l.frequencies[1] ? " (listed decreasing, sorted)" : ""));
-    std::string dirs;
-    for (double d : out.databases[0].directions) dirs += " " + num(d);
-    log.note(std::to_string(nd) + " directions (degrees):" + dirs);
-    log.note("read the stiffness matrix, " + std::to_string(nf) + " added mass and damping matrices and the " +
-                      "total (Froude-Krylov + diffraction) excitation, all with respect to the CoG");
-    log.note(
-        "converted the excitation from exp(-i omega t) (phase lags) to exp(+i omega t), and its phase "
-        "reference from the CoG to the global origin (finite depth " +
-        num(l.waterDepth) + " m)");
+    logConversion(l, out.databases[0], log);
     return out;
 }
 

@@ -120,9 +120,11 @@ std::size_t NemohCal::totalDofs() const {
     return n;
 }
 
-NemohCal readNemohCal(const TextFile& f) {
-    NemohCal cal;
-    Reader r(f);
+namespace {
+
+// '--- Environment ---': RHO, G, DEPTH, XEFF YEFF, one a line.
+void readEnvironment(Reader& r, NemohCal& cal) {
+    const TextFile& f = r.file();
     r.skip("the '--- Environment ---' line");
     cal.rho = r.numbers(1, "RHO, the water density in kg/m^3")[0];
     cal.g = r.numbers(1, "G, the gravity in m/s^2")[0];
@@ -133,70 +135,101 @@ NemohCal readNemohCal(const TextFile& f) {
     if (!(cal.rho > 0)) f.fail(1, "found RHO " + num(cal.rho) + ", expected a positive density");
     if (!(cal.g > 0)) f.fail(2, "found G " + num(cal.g) + ", expected a positive gravity");
     if (cal.depth < 0) f.fail(3, "found DEPTH " + num(cal.depth) + ", expected a depth >= 0 (0: infinite)");
-    r.skip("the '--- Description of floating bodies ---' line");
-    const int nBodies = r.integer(1, "the number of bodies");
-    for (int b = 0; b < nBodies; ++b) {
-        const std::string body = "body " + std::to_string(b + 1);
-        NemohBody nb;
-        r.skip("the '--- Body " + std::to_string(b + 1) + " ---' line");
-        const std::size_t meshLine = r.next("the mesh file of " + body);
-        const auto mf = r.fieldsBeforeComment(meshLine);
-        if (mf.empty()) f.fail(meshLine, "found an empty line, expected the mesh file of " + body);
-        nb.meshFile = std::string(mf[0]);
-        if (nb.meshFile.size() >= 2 && (nb.meshFile.front() == '\'' || nb.meshFile.front() == '"'))
-            nb.meshFile = nb.meshFile.substr(1, nb.meshFile.size() - 2);
-        nb.line = static_cast<int>(meshLine) + 1;
-        r.numbers(2, "the numbers of points and panels of the mesh of " + body);
-        const int nMotions = r.integer(1, "the number of degrees of freedom of " + body);
-        std::vector<NemohMode> motions;
-        for (int k = 0; k < nMotions; ++k) {
-            NemohMode m = readMode(r, "degree of freedom " + std::to_string(k + 1) + " of " + body);
-            for (const NemohMode& o : motions)
-                if (o.dof == m.dof)
-                    f.fail(r.line() - 1, "found " + std::string(dofName(m.dof)) + " twice in " + body + " (lines " +
-                                             std::to_string(o.line) + " and " + std::to_string(m.line) +
-                                             "), expected each DOF once");
-            if (isRotation(m.dof)) {
-                if (nb.rotationCentre && !samePoint(*nb.rotationCentre, m.point))
-                    f.fail(r.line() - 1, "found the rotation point " + vec(m.point) + ", expected " +
-                                             vec(*nb.rotationCentre) +
-                                             " like the body's other rotations (oFreq solves each body at one "
-                                             "reference point)");
-                nb.rotationCentre = m.point;
-            }
-            motions.push_back(m);
-            nb.dofs.push_back(m.dof);
-        }
-        const int nForces = r.integer(1, "the number of generalised forces of " + body);
-        if (nForces != nMotions)
-            f.fail(r.line() - 1, "found " + std::to_string(nForces) + " generalised forces, expected " +
-                                     std::to_string(nMotions) + ", one per degree of freedom of " + body +
-                                     " in the same order");
-        for (int k = 0; k < nForces; ++k) {
-            const NemohMode m = readMode(r, "generalised force " + std::to_string(k + 1) + " of " + body);
-            const NemohMode& d = motions[static_cast<std::size_t>(k)];
-            if (m.dof != d.dof || (isRotation(m.dof) && !samePoint(m.point, d.point)))
-                f.fail(r.line() - 1, "found the generalised force " + std::string(dofName(m.dof)) +
-                                         (isRotation(m.dof) ? " about " + vec(m.point) : std::string()) +
-                                         ", expected " + std::string(dofName(d.dof)) +
-                                         (isRotation(d.dof) ? " about " + vec(d.point) : std::string()) +
-                                         " like degree of freedom " + std::to_string(k + 1) + " (line " +
-                                         std::to_string(d.line) + ")");
-        }
-        const int nExtra = r.integer(0, "the number of lines of additional information of " + body);
-        for (int k = 0; k < nExtra; ++k) r.skip("additional information line " + std::to_string(k + 1) + " of " + body);
-        cal.bodies.push_back(std::move(nb));
+}
+
+// The mesh file line of a body: its first field, without the quotes Fortran list-directed input allows.
+void readMeshFile(Reader& r, NemohBody& nb, const std::string& body) {
+    const std::size_t meshLine = r.next("the mesh file of " + body);
+    const auto mf = r.fieldsBeforeComment(meshLine);
+    if (mf.empty()) r.file().fail(meshLine, "found an empty line, expected the mesh file of " + body);
+    nb.meshFile = std::string(mf[0]);
+    if (nb.meshFile.size() >= 2 && (nb.meshFile.front() == '\'' || nb.meshFile.front() == '"'))
+        nb.meshFile = nb.meshFile.substr(1, nb.meshFile.size() - 2);
+    nb.line = static_cast<int>(meshLine) + 1;
+}
+
+// A degree of freedom after the body's earlier ones: a DOF once, every rotation about one point.
+void addMotion(const Reader& r, const NemohMode& m, std::vector<NemohMode>& motions, NemohBody& nb,
+               const std::string& body) {
+    const TextFile& f = r.file();
+    for (const NemohMode& o : motions)
+        if (o.dof == m.dof)
+            f.fail(r.line() - 1, "found " + std::string(dofName(m.dof)) + " twice in " + body + " (lines " +
+                                     std::to_string(o.line) + " and " + std::to_string(m.line) +
+                                     "), expected each DOF once");
+    if (isRotation(m.dof)) {
+        if (nb.rotationCentre && !samePoint(*nb.rotationCentre, m.point))
+            f.fail(r.line() - 1, "found the rotation point " + vec(m.point) + ", expected " + vec(*nb.rotationCentre) +
+                                     " like the body's other rotations (oFreq solves each body at one "
+                                     "reference point)");
+        nb.rotationCentre = m.point;
     }
+    motions.push_back(m);
+    nb.dofs.push_back(m.dof);
+}
+
+// The generalised forces: one per degree of freedom, in the same order and about the same point, since oFreq's
+// force on a DOF is the one conjugate to it.
+void readForces(Reader& r, const std::vector<NemohMode>& motions, const std::string& body) {
+    const TextFile& f = r.file();
+    const int nForces = r.integer(1, "the number of generalised forces of " + body);
+    if (nForces != static_cast<int>(motions.size()))
+        f.fail(r.line() - 1, "found " + std::to_string(nForces) + " generalised forces, expected " +
+                                 std::to_string(motions.size()) + ", one per degree of freedom of " + body +
+                                 " in the same order");
+    for (int k = 0; k < nForces; ++k) {
+        const NemohMode m = readMode(r, "generalised force " + std::to_string(k + 1) + " of " + body);
+        const NemohMode& d = motions[static_cast<std::size_t>(k)];
+        if (m.dof != d.dof || (isRotation(m.dof) && !samePoint(m.point, d.point)))
+            f.fail(r.line() - 1,
+                   "found the generalised force " + std::string(dofName(m.dof)) +
+                       (isRotation(m.dof) ? " about " + vec(m.point) : std::string()) + ", expected " +
+                       std::string(dofName(d.dof)) + (isRotation(d.dof) ? " about " + vec(d.point) : std::string()) +
+                       " like degree of freedom " + std::to_string(k + 1) + " (line " + std::to_string(d.line) + ")");
+    }
+}
+
+// '--- Body N ---': mesh file, mesh size, degrees of freedom, generalised forces, additional information.
+NemohBody readBody(Reader& r, int b) {
+    const std::string body = "body " + std::to_string(b + 1);
+    NemohBody nb;
+    r.skip("the '--- Body " + std::to_string(b + 1) + " ---' line");
+    readMeshFile(r, nb, body);
+    r.numbers(2, "the numbers of points and panels of the mesh of " + body);
+    const int nMotions = r.integer(1, "the number of degrees of freedom of " + body);
+    std::vector<NemohMode> motions;
+    for (int k = 0; k < nMotions; ++k)
+        addMotion(r, readMode(r, "degree of freedom " + std::to_string(k + 1) + " of " + body), motions, nb, body);
+    readForces(r, motions, body);
+    const int nExtra = r.integer(0, "the number of lines of additional information of " + body);
+    for (int k = 0; k < nExtra; ++k) r.skip("additional information line " + std::to_string(k + 1) + " of " + body);
+    return nb;
+}
+
+// '--- Load cases to be solved ---': the frequency line (read from the results instead) and the directions.
+void readLoadCases(Reader& r, NemohCal& cal) {
     r.skip("the '--- Load cases to be solved ---' line");
     // v3: "type Nw wmin wmax", v2: "Nw wmin wmax"; the frequencies themselves are read from the results.
     r.numbers(3, "the wave frequencies: [type] number, min, max");
     const auto dirs = r.numbers(3, "the wave directions: number, min and max in degrees");
     cal.directionsLine = static_cast<int>(r.line());
     if (dirs[0] != std::floor(dirs[0]) || dirs[0] < 1 || dirs[0] > 1e6)  // bounded before the cast to int
-        f.fail(r.line() - 1, "found " + num(dirs[0]) + " directions, expected an integer from 1 to 1e6");
+        r.file().fail(r.line() - 1, "found " + num(dirs[0]) + " directions, expected an integer from 1 to 1e6");
     cal.nDirections = static_cast<int>(dirs[0]);
     cal.directionMin = dirs[1];
     cal.directionMax = dirs[2];
+}
+
+}  // namespace
+
+NemohCal readNemohCal(const TextFile& f) {
+    NemohCal cal;
+    Reader r(f);
+    readEnvironment(r, cal);
+    r.skip("the '--- Description of floating bodies ---' line");
+    const int nBodies = r.integer(1, "the number of bodies");
+    for (int b = 0; b < nBodies; ++b) cal.bodies.push_back(readBody(r, b));
+    readLoadCases(r, cal);
     return cal;
 }
 

@@ -10,14 +10,12 @@
 #include "core/Types.hpp"
 #include "importers/TextFile.hpp"
 #include "importers/wamit/FrequencyColumn.hpp"
+#include "importers/wamit/RadiationFile.hpp"
 
 namespace ofreq::import::wamit {
 
-struct ExcitationBlock {
-    double column = 0;
-    std::string columnText;
-    std::size_t firstLine = 0, lastLine = 0;
-    std::vector<VectorXc> xbar;  // per heading (the order of ExcitationData::headings), N modes
+struct ExcitationBlock : BlockOfRows {
+    std::vector<VectorXc> xbar;                   // per heading (the order of ExcitationData::headings), N modes
     std::vector<std::vector<std::size_t>> lines;  // per heading, per mode: 1 + its line, 0 if absent
 };
 

@@ -14,26 +14,28 @@ constexpr double pi = 3.141592653589793238462643383279502884;
 
 FrequencyColumn::FrequencyColumn(int iperout, std::string source) : iperout_(iperout), source_(std::move(source)) {}
 
+namespace {
+
+// WAMIT's IPEROUT: what the first column of the numeric files holds (1 periods, 2 frequencies, 3 infinite-depth
+// wavenumbers K L), named and with its unit as the messages show it.
+struct ColumnKind {
+    const char* name;
+    const char* unit;
+};
+ColumnKind columnKind(int iperout) {
+    if (iperout == 2) return {"frequency", "rad/s"};
+    if (iperout == 3) return {"wavenumber K L", ""};
+    return {"period", "s"};
+}
+
+}  // namespace
+
 const char* FrequencyColumn::name() const {
-    switch (iperout_) {
-        case 2:
-            return "frequency";
-        case 3:
-            return "wavenumber K L";
-        default:
-            return "period";
-    }
+    return columnKind(iperout_).name;
 }
 
 const char* FrequencyColumn::unit() const {
-    switch (iperout_) {
-        case 2:
-            return "rad/s";
-        case 3:
-            return "";
-        default:
-            return "s";
-    }
+    return columnKind(iperout_).unit;
 }
 
 double FrequencyColumn::omega(double value, const Scales& s) const {

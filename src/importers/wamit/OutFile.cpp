@@ -36,56 +36,91 @@ Vector3 lastThree(const import::TextFile& f, std::size_t i, const Fields& w, con
     return v;
 }
 
+// "Gravity: g  Length scale: ULEN".
+void readGravity(const import::TextFile& f, std::size_t i, const Fields& w, OutFileData& out) {
+    out.g = valueAfter(f, i, w, "Gravity:", "g in m/s^2 (a positive number)", true);
+    out.ulen = valueAfter(f, i, w, "scale:", "the length scale ULEN in m (a positive number)", true);
+    out.gLine = i;
+}
+
+// "Water depth: d|infinite  [Water density: rho]" (the density only in later versions).
+void readWaterDepth(const import::TextFile& f, std::size_t i, const Fields& w, OutFileData& out) {
+    out.haveDepth = true;
+    out.depthLine = i;
+    if (w[2] != "infinite")
+        out.depth = valueAfter(f, i, w, "depth:", "the water depth in m (a positive number or infinite)", true);
+    for (const std::string_view x : w)
+        if (x == "density:") {
+            out.rho = valueAfter(f, i, w, "density:", "the water density in kg/m^3 (a positive number)", true);
+            out.rhoLine = i;
+        }
+}
+
+// "XBODY = x YBODY = y ZBODY = z PHIBODY = phi": each value follows its name and '='; a new body.
+void readBodyOrigin(const import::TextFile& f, std::size_t i, const Fields& w, OutFileData& out) {
+    OutBody b;
+    b.line = i;
+    b.xbody = Vector3(valueAfter(f, i, w, "=", "XBODY in m", false), 0, 0);
+    const char* names[] = {"YBODY", "ZBODY", "PHIBODY"};
+    double v[3] = {0, 0, 0};
+    for (int c = 0; c < 3; ++c) {
+        std::size_t k = 0;
+        while (k < w.size() && w[k] != names[c]) ++k;
+        if (k + 2 >= w.size() || w[k + 1] != "=")
+            f.fail(i, "found '" + quoteInput(f.line(i)) + "', expected 'XBODY = x YBODY = y ZBODY = z PHIBODY = phi'");
+        if (!import::parseNumber(w[k + 2], v[c]) || !std::isfinite(v[c]))
+            f.fail(i, "found '" + quoteInput(w[k + 2]) + "' after '" + names[c] + " =', expected a number");
+    }
+    b.xbody.y() = v[0];
+    b.xbody.z() = v[1];
+    b.phibody = v[2];
+    out.bodies.push_back(b);
+}
+
+// "Volumes (VOLX,VOLY,VOLZ): a b c" and "Center of Buoyancy (Xb,Yb,Zb): x y z", of the last body.
+void readVolumes(const import::TextFile& f, std::size_t i, const Fields& w, OutFileData& out) {
+    out.bodies.back().volumes = lastThree(f, i, w, "VOLX VOLY VOLZ");
+    out.bodies.back().volumesLine = i;
+}
+void readBuoyancy(const import::TextFile& f, std::size_t i, const Fields& w, OutFileData& out) {
+    out.bodies.back().buoyancy = lastThree(f, i, w, "Xb Yb Zb");
+}
+
+// The header lines oFreq reads, by their leading words; the first that matches reads the line. The volumes and
+// the centre of buoyancy belong to the body whose XBODY line came before them.
+struct HeaderLine {
+    std::vector<std::string_view> words;
+    bool ofABody;
+    void (*read)(const import::TextFile&, std::size_t, const Fields&, OutFileData&);
+};
+const HeaderLine headerLines[] = {{{"Gravity:"}, false, readGravity},
+                                  {{"Water", "depth:", ""}, false, readWaterDepth},
+                                  {{"XBODY"}, false, readBodyOrigin},
+                                  {{"Volumes"}, true, readVolumes},
+                                  {{"Center", "of", "Buoyancy"}, true, readBuoyancy}};
+
+// Whether the line starts with the words ("" matches any word: the line must have that many).
+bool startsWith(const Fields& w, const std::vector<std::string_view>& words) {
+    if (w.size() < words.size()) return false;
+    for (std::size_t k = 0; k < words.size(); ++k)
+        if (!words[k].empty() && w[k] != words[k]) return false;
+    return true;
+}
+
 }  // namespace
 
 OutFileData readOutFile(const import::TextFile& f) {
     OutFileData out;
     bool haveG = false;
     for (std::size_t i = 0; i < f.lines(); ++i) {
-        const std::string_view line = f.line(i);
-        if (line.find("Output from") != std::string_view::npos) break;  // the header ends; results follow
+        if (f.line(i).find("Output from") != std::string_view::npos) break;  // the header ends; results follow
         const Fields w = f.fields(i);
         if (w.empty()) continue;
-        if (w[0] == "Gravity:") {
-            out.g = valueAfter(f, i, w, "Gravity:", "g in m/s^2 (a positive number)", true);
-            out.ulen = valueAfter(f, i, w, "scale:", "the length scale ULEN in m (a positive number)", true);
-            out.gLine = i;
-            haveG = true;
-        } else if (w.size() >= 3 && w[0] == "Water" && w[1] == "depth:") {
-            out.haveDepth = true;
-            out.depthLine = i;
-            if (w[2] != "infinite")
-                out.depth = valueAfter(f, i, w, "depth:", "the water depth in m (a positive number or infinite)", true);
-            for (const std::string_view x : w)
-                if (x == "density:") {
-                    out.rho = valueAfter(f, i, w, "density:", "the water density in kg/m^3 (a positive number)", true);
-                    out.rhoLine = i;
-                }
-        } else if (w[0] == "XBODY") {
-            OutBody b;
-            b.line = i;
-            b.xbody = Vector3(valueAfter(f, i, w, "=", "XBODY in m", false), 0, 0);
-            // "XBODY = x YBODY = y ZBODY = z PHIBODY = phi": each value follows its name and '='.
-            const char* names[] = {"YBODY", "ZBODY", "PHIBODY"};
-            double v[3] = {0, 0, 0};
-            for (int c = 0; c < 3; ++c) {
-                std::size_t k = 0;
-                while (k < w.size() && w[k] != names[c]) ++k;
-                if (k + 2 >= w.size() || w[k + 1] != "=")
-                    f.fail(i,
-                           "found '" + quoteInput(line) + "', expected 'XBODY = x YBODY = y ZBODY = z PHIBODY = phi'");
-                if (!import::parseNumber(w[k + 2], v[c]) || !std::isfinite(v[c]))
-                    f.fail(i, "found '" + quoteInput(w[k + 2]) + "' after '" + names[c] + " =', expected a number");
-            }
-            b.xbody.y() = v[0];
-            b.xbody.z() = v[1];
-            b.phibody = v[2];
-            out.bodies.push_back(b);
-        } else if (w[0] == "Volumes" && !out.bodies.empty()) {
-            out.bodies.back().volumes = lastThree(f, i, w, "VOLX VOLY VOLZ");
-            out.bodies.back().volumesLine = i;
-        } else if (w.size() >= 3 && w[0] == "Center" && w[1] == "of" && w[2] == "Buoyancy" && !out.bodies.empty()) {
-            out.bodies.back().buoyancy = lastThree(f, i, w, "Xb Yb Zb");
+        for (const HeaderLine& h : headerLines) {
+            if (!startsWith(w, h.words) || (h.ofABody && out.bodies.empty())) continue;
+            h.read(f, i, w, out);
+            haveG = haveG || h.read == readGravity;
+            break;
         }
     }
     if (!haveG)

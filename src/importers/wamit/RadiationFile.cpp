@@ -38,6 +38,25 @@ void rejectNegativeColumn(const NumericFile& nf, const NumericRow& r, const Freq
                        ", or -1 or 0 (WAMIT's zero- and infinite-frequency rows)");
 }
 
+BlockOfRows blockHead(const import::TextFile& f, const NumericFile& nf, const NumericRow& first,
+                      const FrequencyColumn& column) {
+    BlockOfRows b;
+    b.column = first.v[0];
+    b.columnText = quoteInput(f.fields(first.line)[0]);  // for messages
+    b.firstLine = first.line;
+    rejectNegativeColumn(nf, first, column, b.columnText);
+    return b;
+}
+
+void checkBlockOnce(const NumericFile& nf, const NumericRow& first, const FrequencyColumn& column,
+                    const BlockOfRows& head, std::map<double, std::size_t>& seen) {
+    if (const auto it = seen.find(head.column); it != seen.end())
+        nf.fail(first, "found " + columnValueText(column, head.columnText) + " again (its rows began at line " +
+                           std::to_string(it->second + 1) + "), expected the rows of each " + column.name() +
+                           " together, once");
+    seen.emplace(head.column, first.line);
+}
+
 namespace {
 
 std::string pairText(int i, int j) {
@@ -62,13 +81,12 @@ int checkModeCount(const NumericFile& nf, int largest, const NumericRow* where, 
 
 }  // namespace
 
-RadiationData readRadiationFile(const import::TextFile& f, const FrequencyColumn& column, int expectedModes) {
-    const std::string layout = "PER I J Abar(I,J) Bbar(I,J)";
-    const NumericFile nf = readNumericFile(f, {4, 5}, layout);
-    RadiationData out;
-    out.headerLines = nf.headerLines;
+namespace {
 
-    int largest = 0;
+const std::string layout = "PER I J Abar(I,J) Bbar(I,J)";
+
+// The largest mode index I or J, and the row that holds it; every row with PER > 0 has all five fields.
+const NumericRow* largestModeRow(const NumericFile& nf, int& largest) {
     const NumericRow* largestAt = nullptr;
     for (const NumericRow& r : nf.rows) {
         for (std::size_t k : {1, 2}) {
@@ -79,6 +97,62 @@ RadiationData readRadiationFile(const import::TextFile& f, const FrequencyColumn
             nf.fail(r, "found " + std::to_string(r.v.size()) + " fields, expected 5 (" + layout +
                            "): only the zero- and infinite-frequency rows (PER <= 0) may omit Bbar");
     }
+    return largestAt;
+}
+
+// The rows of one period from row k on into b (Abar, Bbar and the line of each pair); returns the row after them.
+std::size_t readPeriodRows(const NumericFile& nf, std::size_t k, int n, const FrequencyColumn& column,
+                           RadiationBlock& b) {
+    b.abar = MatrixX::Zero(n, n);
+    b.bbar = MatrixX::Zero(n, n);
+    b.lines.assign(static_cast<std::size_t>(n) * n, 0);
+    for (; k < nf.rows.size() && nf.rows[k].v[0] == b.column; ++k) {
+        const NumericRow& r = nf.rows[k];
+        const int i = static_cast<int>(r.v[1]), j = static_cast<int>(r.v[2]);
+        std::size_t& m = b.lines[static_cast<std::size_t>(i - 1) * n + (j - 1)];
+        if (m)
+            nf.fail(r, "found " + pairText(i, j) + " twice for " + columnValueText(column, b.columnText) +
+                           ", expected each mode pair once");
+        m = r.line + 1;
+        b.abar(i - 1, j - 1) = r.v[3];
+        if (r.v.size() == 5) b.bbar(i - 1, j - 1) = r.v[4];
+        b.lastLine = r.line;
+    }
+    return k;
+}
+
+// Every block has the pairs of the first: a missing pair is a truncated or damaged file.
+void checkSamePairs(const import::TextFile& f, const FrequencyColumn& column, RadiationData& out) {
+    const int n = out.modes;
+    const std::vector<std::size_t>& ref = out.blocks.front().lines;
+    out.pairs = static_cast<std::size_t>(std::count_if(ref.begin(), ref.end(), [](std::size_t x) { return x > 0; }));
+    for (std::size_t b = 1; b < out.blocks.size(); ++b) {
+        const RadiationBlock& blk = out.blocks[b];
+        for (std::size_t at = 0; at < ref.size(); ++at) {
+            if ((ref[at] > 0) == (blk.lines[at] > 0)) continue;
+            const int i = static_cast<int>(at / static_cast<std::size_t>(n)) + 1;
+            const int j = static_cast<int>(at % static_cast<std::size_t>(n)) + 1;
+            const std::string blockText =
+                columnValueText(column, blk.columnText) + " (" + linesText(blk.firstLine, blk.lastLine) + ")";
+            const std::string firstText = "the " + std::to_string(out.pairs) + " of the first " + column.name() + " (" +
+                                          linesText(out.blocks[0].firstLine, out.blocks[0].lastLine) + ")";
+            if (ref[at])
+                f.fail(blk.lastLine, "found no " + pairText(i, j) + " row for " + blockText + ", expected " +
+                                         firstText + " (a truncated or damaged file?)");
+            f.fail(blk.lines[at] - 1, "found " + pairText(i, j) + " for " + blockText + ", expected only " + firstText);
+        }
+    }
+}
+
+}  // namespace
+
+RadiationData readRadiationFile(const import::TextFile& f, const FrequencyColumn& column, int expectedModes) {
+    const NumericFile nf = readNumericFile(f, {4, 5}, layout);
+    RadiationData out;
+    out.headerLines = nf.headerLines;
+
+    int largest = 0;
+    const NumericRow* largestAt = largestModeRow(nf, largest);
     const int n = out.modes = checkModeCount(nf, largest, largestAt, expectedModes);
     std::size_t blocks = 0;
     for (std::size_t k = 0; k < nf.rows.size(); ++k) blocks += k == 0 || nf.rows[k].v[0] != nf.rows[k - 1].v[0];
@@ -86,70 +160,20 @@ RadiationData readRadiationFile(const import::TextFile& f, const FrequencyColumn
                       std::to_string(n) + "^2 x " + std::to_string(blocks) + " frequency blocks");
 
     // Blocks of consecutive rows with one first-column value; each value once.
-    std::map<double, std::size_t> seen;             // value -> first line of its block
-    std::vector<std::vector<std::size_t>> present;  // per block: 1 + line of each (I,J), 0 if absent
+    std::map<double, std::size_t> seen;  // value -> first line of its block
     for (std::size_t k = 0; k < nf.rows.size();) {
         const NumericRow& first = nf.rows[k];
-        const double value = first.v[0];
-        const std::string text = quoteInput(f.fields(first.line)[0]);  // for messages
-        rejectNegativeColumn(nf, first, column, text);
-        if (const auto it = seen.find(value); it != seen.end())
-            nf.fail(first, "found " + columnValueText(column, text) + " again (its rows began at line " +
-                               std::to_string(it->second + 1) + "), expected the rows of each " + column.name() +
-                               " together, once");
-        seen.emplace(value, first.line);
         RadiationBlock b;
-        b.column = value;
-        b.columnText = text;
-        b.firstLine = first.line;
-        b.abar = MatrixX::Zero(n, n);
-        b.bbar = MatrixX::Zero(n, n);
-        std::vector<std::size_t> mask(static_cast<std::size_t>(n) * n, 0);
-        for (; k < nf.rows.size() && nf.rows[k].v[0] == value; ++k) {
-            const NumericRow& r = nf.rows[k];
-            const int i = static_cast<int>(r.v[1]), j = static_cast<int>(r.v[2]);
-            std::size_t& m = mask[static_cast<std::size_t>(i - 1) * n + (j - 1)];
-            if (m)
-                nf.fail(r, "found " + pairText(i, j) + " twice for " + columnValueText(column, text) +
-                               ", expected each mode pair once");
-            m = r.line + 1;
-            b.abar(i - 1, j - 1) = r.v[3];
-            if (r.v.size() == 5) b.bbar(i - 1, j - 1) = r.v[4];
-            b.lastLine = r.line;
-        }
-        b.lines = mask;
-        if (value > 0) {
-            out.blocks.push_back(std::move(b));
-            present.push_back(std::move(mask));
-        } else {
-            out.limits.push_back(std::move(b));
-        }
+        static_cast<BlockOfRows&>(b) = blockHead(f, nf, first, column);
+        checkBlockOnce(nf, first, column, b, seen);
+        k = readPeriodRows(nf, k, n, column, b);
+        (b.column > 0 ? out.blocks : out.limits).push_back(std::move(b));
     }
     if (out.blocks.empty())
         throw InputError(
             {f.name(), 0, 0, ""},
             std::string("found only zero- and infinite-frequency rows, expected rows with ") + column.name() + " > 0");
-
-    // Every block has the pairs of the first: a missing pair is a truncated or damaged file.
-    const std::vector<std::size_t>& ref = present.front();
-    out.pairs = static_cast<std::size_t>(std::count_if(ref.begin(), ref.end(), [](std::size_t x) { return x > 0; }));
-    for (std::size_t b = 1; b < out.blocks.size(); ++b) {
-        const RadiationBlock& blk = out.blocks[b];
-        for (int i = 1; i <= n; ++i)
-            for (int j = 1; j <= n; ++j) {
-                const std::size_t at = static_cast<std::size_t>(i - 1) * n + (j - 1);
-                if ((ref[at] > 0) == (present[b][at] > 0)) continue;
-                const std::string blockText =
-                    columnValueText(column, blk.columnText) + " (" + linesText(blk.firstLine, blk.lastLine) + ")";
-                const std::string firstText = "the " + std::to_string(out.pairs) + " of the first " + column.name() +
-                                              " (" + linesText(out.blocks[0].firstLine, out.blocks[0].lastLine) + ")";
-                if (ref[at])
-                    f.fail(blk.lastLine, "found no " + pairText(i, j) + " row for " + blockText + ", expected " +
-                                             firstText + " (a truncated or damaged file?)");
-                f.fail(present[b][at] - 1,
-                       "found " + pairText(i, j) + " for " + blockText + ", expected only " + firstText);
-            }
-    }
+    checkSamePairs(f, column, out);
     return out;
 }
 

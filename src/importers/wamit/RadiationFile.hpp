@@ -4,6 +4,7 @@
 // written is zero. The zero- and infinite-frequency rows (PER <= 0; -1 and 0 when the column holds periods)
 // carry Abar only; they are kept apart (`limits`); FrequencyGrid says which is omega = 0 and which infinity.
 #include <cstddef>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -14,12 +15,16 @@
 
 namespace ofreq::import::wamit {
 
-struct RadiationBlock {
+// A block of consecutive rows with one first-column value (.1: one period; .3: one period, all headings).
+struct BlockOfRows {
     double column = 0;                        // the first column, as written
     std::string columnText;                   // its text, for messages
     std::size_t firstLine = 0, lastLine = 0;  // 0-based
-    MatrixX abar, bbar;                       // N x N, non-dimensional, rows I (force), columns J (motion)
-    std::vector<std::size_t> lines;           // N x N row-major: 1 + the line of (I,J), 0 if absent
+};
+
+struct RadiationBlock : BlockOfRows {
+    MatrixX abar, bbar;              // N x N, non-dimensional, rows I (force), columns J (motion)
+    std::vector<std::size_t> lines;  // N x N row-major: 1 + the line of (I,J), 0 if absent
 };
 
 struct RadiationData {
@@ -49,5 +54,15 @@ void checkDenseStorage(const NumericFile& nf, const NumericRow& where, int modes
 // other value below zero is damaged data, an error naming the line (`text` is the value as the messages show it).
 void rejectNegativeColumn(const NumericFile& nf, const NumericRow& r, const FrequencyColumn& column,
                           const std::string& text);
+
+// The head of the block that starts at row `first`: its first-column value and text, checked by
+// rejectNegativeColumn.
+BlockOfRows blockHead(const import::TextFile& f, const NumericFile& nf, const NumericRow& first,
+                      const FrequencyColumn& column);
+
+// A block's value may stand once in a file (`seen`: value -> first line of its block): WAMIT writes the rows of
+// each period together; the same value again is a damaged or concatenated file, an error naming both lines.
+void checkBlockOnce(const NumericFile& nf, const NumericRow& first, const FrequencyColumn& column,
+                    const BlockOfRows& head, std::map<double, std::size_t>& seen);
 
 }  // namespace ofreq::import::wamit
