@@ -208,12 +208,20 @@ std::string hydroDataText(const HydroDatabase& db) {
     return s;
 }
 
+// constant/bodies and constant/forces: the header, the line that says where they came from, then one
+// sub-dictionary per body or force, opened with its name and its comment.
+std::string constantDictionaryStart(const char* object, const std::string& header) {
+    return foamHeader("dictionary", "constant", object) + "// " + header + "\n";
+}
+void openEntry(std::string& s, const std::string& name, const std::string& comment) {
+    s += "\n" + name + "\n{\n";
+    if (!comment.empty()) s += "    // " + comment + "\n";
+}
+
 std::string bodiesText(const std::vector<ImportedBody>& bodies, const std::string& header) {
-    std::string s = foamHeader("dictionary", "constant", "bodies");
-    s += "// " + header + "\n";
+    std::string s = constantDictionaryStart("bodies", header);
     for (const ImportedBody& b : bodies) {
-        s += "\n" + b.name + "\n{\n";
-        if (!b.comment.empty()) s += "    // " + b.comment + "\n";
+        openEntry(s, b.name, b.comment);
         s += "    mass            ";
         num(s, b.mass);
         s += ";\n";
@@ -232,11 +240,9 @@ std::string bodiesText(const std::vector<ImportedBody>& bodies, const std::strin
 }
 
 std::string forcesText(const std::vector<ImportedForce>& forces, const std::string& header) {
-    std::string s = foamHeader("dictionary", "constant", "forces");
-    s += "// " + header + "\n";
+    std::string s = constantDictionaryStart("forces", header);
     for (const ImportedForce& f : forces) {
-        s += "\n" + f.name + "\n{\n";
-        if (!f.comment.empty()) s += "    // " + f.comment + "\n";
+        openEntry(s, f.name, f.comment);
         s += "    type    reactive;\n";
         for (const auto& [order, m] : f.orders) {
             s += "    order" + std::to_string(order) + "  ";

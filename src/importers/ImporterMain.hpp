@@ -54,4 +54,11 @@ using ImportFunction = std::function<ImportedCase(const ImportRequest&, Log&)>;
 // if the write fails), log. Returns the exit status.
 int importerMain(int argc, char** argv, const ImporterSpec& spec, const ImportFunction& import);
 
+// The ImportFunction of an importer `ImportedCase importX(const ImportRequest&, const XOptions&, Log&)` that
+// the command line gives no options of its own: it runs with XOptions{}.
+template <class Options>
+ImportFunction withDefaultOptions(ImportedCase (*importX)(const ImportRequest&, const Options&, Log&)) {
+    return [importX](const ImportRequest& r, Log& log) { return importX(r, Options{}, log); };
+}
+
 }  // namespace ofreq::import

@@ -26,19 +26,13 @@ const char* usage =
     "  -help       print this message\n"
     "  -version    print the version\n";
 
+const std::vector<std::string> sharedOptions{"-body", "-bodies"};
+const ofreq::import::ImporterSpec spec{"aqwaToOFreq", "ANSYS AQWA-LINE listing -> oFreq case", usage,        "listing",
+                                       "listing",     "found no listing, expected FILE.LIS",   sharedOptions};
+
 }  // namespace
 
 int main(int argc, char** argv) {
-    using namespace ofreq::import;
-    const ImporterSpec spec{"aqwaToOFreq",
-                            "ANSYS AQWA-LINE listing -> oFreq case",
-                            usage,
-                            "listing",
-                            "listing",
-                            "found no listing, expected FILE.LIS",
-                            {"-body", "-bodies"},
-                            {}};
-    return importerMain(argc, argv, spec, [](const ImportRequest& r, ofreq::Log& log) {
-        return aqwa::importAqwa(r, aqwa::AqwaOptions{}, log);
-    });
+    return ofreq::import::importerMain(argc, argv, spec,
+                                       ofreq::import::withDefaultOptions(ofreq::import::aqwa::importAqwa));
 }

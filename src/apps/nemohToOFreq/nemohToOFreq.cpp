@@ -33,19 +33,15 @@ const char* usage =
     "  -help                  print this message\n"
     "  -version               print the version\n";
 
+const std::vector<std::string> sharedOptions{"-bodies", "-body", "-referencePoint"};
+const ofreq::import::ImporterSpec spec{"nemohToOFreq", "NEMOH run -> oFreq case",
+                                       usage,          "NEMOH_DIR",
+                                       "NEMOH run",    "found no NEMOH directory, expected NEMOH_DIR",
+                                       sharedOptions};
+
 }  // namespace
 
 int main(int argc, char** argv) {
-    using namespace ofreq::import;
-    const ImporterSpec spec{"nemohToOFreq",
-                            "NEMOH run -> oFreq case",
-                            usage,
-                            "NEMOH_DIR",
-                            "NEMOH run",
-                            "found no NEMOH directory, expected NEMOH_DIR",
-                            {"-bodies", "-body", "-referencePoint"},
-                            {}};
-    return importerMain(argc, argv, spec, [](const ImportRequest& r, ofreq::Log& log) {
-        return nemoh::importNemoh(r, nemoh::NemohOptions{}, log);
-    });
+    return ofreq::import::importerMain(argc, argv, spec,
+                                       ofreq::import::withDefaultOptions(ofreq::import::nemoh::importNemoh));
 }

@@ -8,6 +8,7 @@
 #include "core/Errors.hpp"
 #include "core/Names.hpp"
 #include "core/NumberFormat.hpp"
+#include "importers/ImportText.hpp"
 #include "importers/WaveNumber.hpp"
 #include "importers/aqwa/AqwaConventions.hpp"
 
@@ -17,16 +18,6 @@ namespace {
 
 std::string num(double x) {
     return formatNumber(x, 10);
-}
-
-std::string quote(const std::string& s) {
-    std::string q = "\"";
-    for (char c : s) q += (c == '"' ? std::string("\\\"") : std::string(1, c));
-    return q + "\"";
-}
-
-std::string vec(const Vector3& v) {
-    return "(" + num(v.x()) + " " + num(v.y()) + " " + num(v.z()) + ")";
 }
 
 // The order that sorts the frequencies increasing; they must be strictly increasing or strictly decreasing.
@@ -90,21 +81,22 @@ MatrixXc excitationAt(const AqwaListing& l, std::size_t d, const std::vector<std
 
 std::vector<std::string> metadata(const AqwaListing& l, const std::string& fileLabel) {
     return {
-        "program " + quote("ANSYS AQWA-LINE"),
-        "file " + quote(fileLabel),
+        "program " + dictionaryString("ANSYS AQWA-LINE"),
+        "file " + dictionaryString(fileLabel),
         "structure 1",
         "rho " + num(l.rho),
         "g " + num(l.g),
         "waterDepth " + num(l.waterDepth),
-        "referencePoint " + vec(l.centreOfGravity),
+        "referencePoint " + pointText(l.centreOfGravity),
         "referencePointIs " +
-            quote("the structure's centre of gravity (the listing's matrices are with respect to it)"),
-        "timeConvention " + quote("exp(-i omega t) in the listing (phases are lags, X = A exp(+i p)); converted to "
-                                  "exp(+i omega t): X = A exp(-i p)"),
+            dictionaryString("the structure's centre of gravity (the listing's matrices are with respect to it)"),
+        "timeConvention " +
+            dictionaryString("exp(-i omega t) in the listing (phases are lags, X = A exp(+i p)); converted to "
+                             "exp(+i omega t): X = A exp(-i p)"),
         "phaseReference " +
-            quote("listing: wave crest at the CoG; here: incident wave at the global origin, "
-                  "F = A exp(-i p) exp(-i k (xG cos(beta) + yG sin(beta))), k from omega^2 = g k tanh(k h)"),
-        "headings " + quote("unchanged: the direction the waves travel, from +x towards +y, degrees"),
+            dictionaryString("listing: wave crest at the CoG; here: incident wave at the global origin, "
+                             "F = A exp(-i p) exp(-i k (xG cos(beta) + yG sin(beta))), k from omega^2 = g k tanh(k h)"),
+        "headings " + dictionaryString("unchanged: the direction the waves travel, from +x towards +y, degrees"),
     };
 }
 
@@ -134,7 +126,7 @@ void logConversion(const AqwaListing& l, const HydroDatabase& db, Log& log) {
     const std::size_t nf = db.frequencies.size(), nd = db.directions.size();
     log.note("environment: rho " + num(l.rho) + " kg/m^3, g " + num(l.g) + " m/s^2, water depth " + num(l.waterDepth) +
              " m");
-    log.note("structure 1: mass " + num(l.mass) + " kg, CoG " + vec(l.centreOfGravity) + " m, Ixx Iyy Izz " +
+    log.note("structure 1: mass " + num(l.mass) + " kg, CoG " + pointText(l.centreOfGravity) + " m, Ixx Iyy Izz " +
              num(l.inertia(0, 0)) + " " + num(l.inertia(1, 1)) + " " + num(l.inertia(2, 2)) + " kg m^2");
     log.note(std::to_string(nf) + " frequencies from " + num(db.frequencies.front()) + " to " +
              num(db.frequencies.back()) + " rad/s" +

@@ -7,6 +7,7 @@
 
 #include "core/Names.hpp"
 #include "core/NumberFormat.hpp"
+#include "importers/ImportText.hpp"
 #include "importers/capytaine/BodyLayout.hpp"
 #include "importers/capytaine/Conventions.hpp"
 #include "importers/capytaine/MassMatrixSplit.hpp"
@@ -17,19 +18,6 @@ namespace {
 
 std::string num(double x) {
     return formatNumber(x, 10);
-}
-
-std::string point(const Vector3& p) {
-    return "(" + num(p.x()) + " " + num(p.y()) + " " + num(p.z()) + ")";
-}
-
-std::string quote(const std::string& s) {
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') out += '\\';
-        out += (c == '\n' || c == '\r') ? ' ' : c;
-    }
-    return out + "\"";
 }
 
 // A body's name becomes a file name in constant/hydroData and a keyword of constant/bodies: the one rule of
@@ -159,9 +147,9 @@ Points referencePoints(const CapytaineDataset& ds, const ImportOptions& o, const
         for (const auto& [who, p] : ds.rotationCentres) {
             if (!(who == layout.bodies[b].name || (nb == 1 && ds.rotationCentres.size() == 1))) continue;
             if (!points.from[b].empty() && !samePoint(points.at[b], p))
-                throw InputError({"", 0, 0, "-referencePoint"}, "found " + point(points.at[b]) + " for body " +
+                throw InputError({"", 0, 0, "-referencePoint"}, "found " + pointText(points.at[b]) + " for body " +
                                                                     names[b] + ", expected the dataset's " +
-                                                                    "rotation_center " + point(p) +
+                                                                    "rotation_center " + pointText(p) +
                                                                     " (the coefficients are about that point)");
             points.at[b] = p;
             points.from[b] = "rotation_center";
@@ -179,7 +167,7 @@ Points referencePoints(const CapytaineDataset& ds, const ImportOptions& o, const
                     points.from[b] = "center_of_mass (translational DOFs only)";
                 }
             log.push_back("body " + names[b] + ": only translational DOFs " + dofList(dofs) + ", so no rotation " +
-                          "centre is needed: referencePoint " + point(points.at[b]) + ", " + points.from[b]);
+                          "centre is needed: referencePoint " + pointText(points.at[b]) + ", " + points.from[b]);
         }
         if (points.from[b].empty())
             throw InputError({ds.file, 0, 0, "rotation_center"},
@@ -235,18 +223,19 @@ void logDataset(const CapytaineDataset& ds, std::size_t nb, const std::vector<do
 std::vector<std::string> commonMetadata(const CapytaineDataset& ds) {
     std::vector<std::string> common{
         "program Capytaine",
-        "file " + quote(ds.file),
-        "timeConvention " + quote("exp(-i omega t) in the file, conjugated"),
-        "waveDirections " + quote("radians in the file, converted to degrees"),
-        "excitation " + quote(ds.excitationSource),
+        "file " + dictionaryString(ds.file),
+        "timeConvention " + dictionaryString("exp(-i omega t) in the file, conjugated"),
+        "waveDirections " + dictionaryString("radians in the file, converted to degrees"),
+        "excitation " + dictionaryString(ds.excitationSource),
     };
-    if (!ds.version.empty()) common.insert(common.begin() + 1, "version " + quote(ds.version));
+    if (!ds.version.empty()) common.insert(common.begin() + 1, "version " + dictionaryString(ds.version));
     if (ds.rho) common.push_back("rho " + formatNumber(*ds.rho, 15));
     if (ds.g) common.push_back("g " + formatNumber(*ds.g, 15));
     if (ds.waterDepth)
         common.push_back("waterDepth " +
                          (std::isinf(*ds.waterDepth) ? std::string("infinite") : formatNumber(*ds.waterDepth, 17)));
-    if (!ds.hydrostaticStiffness) common.push_back("hydrostaticStiffness " + quote("zero: not in the dataset"));
+    if (!ds.hydrostaticStiffness)
+        common.push_back("hydrostaticStiffness " + dictionaryString("zero: not in the dataset"));
 
     return common;
 }
@@ -265,9 +254,9 @@ HydroDatabase bodyDatabase(const CapytaineDataset& ds, const BodyLayout& layout,
     db.frequencies = ds.omega;
     db.directions = degrees;
     db.metadata = commonMetadata(ds);
-    if (layout.multiBody) db.metadata.push_back("datasetBody " + quote(me.name));
-    db.metadata.push_back("referencePoint " + point(points.at[b]));
-    db.metadata.push_back("referencePointFrom " + quote(points.from[b]));
+    if (layout.multiBody) db.metadata.push_back("datasetBody " + dictionaryString(me.name));
+    db.metadata.push_back("referencePoint " + pointText(points.at[b]));
+    db.metadata.push_back("referencePointFrom " + dictionaryString(points.from[b]));
     db.hydrostaticStiffness = ds.hydrostaticStiffness ? block(*ds.hydrostaticStiffness, me, me) : MatrixX::Zero(nd, nd);
     for (std::size_t f = 0; f < ds.omega.size(); ++f) {
         db.addedMass.push_back(block(ds.addedMass[f], me, me));
@@ -299,7 +288,7 @@ HydroDatabase bodyDatabase(const CapytaineDataset& ds, const BodyLayout& layout,
         db.crossBody.push_back(std::move(x));
     }
     log.push_back("body " + names[b] + (layout.multiBody ? " (" + me.name + "__*)" : std::string()) + ": dofs " +
-                  dofList(me.dofs) + ", referencePoint " + point(points.at[b]) + " from " + points.from[b] +
+                  dofList(me.dofs) + ", referencePoint " + pointText(points.at[b]) + " from " + points.from[b] +
                   (nb > 1 ? ", cross-body blocks with " + std::to_string(nb - 1) + " other bod" + (nb > 2 ? "ies" : "y")
                           : std::string()));
     return db;
@@ -341,7 +330,7 @@ ImportedBody massBody(const CapytaineDataset& ds, const MatrixX& m, const BodyDo
     body.referencePoint = at;
     if (me.dofs.size() < 6) body.dofs = me.dofs;
     body.comment = "from inertia_matrix of " + ds.file + " (Capytaine), about the reference point";
-    log.push_back("body " + name + ": mass " + num(body.mass) + " kg, centreOfMass " + point(body.centreOfMass) +
+    log.push_back("body " + name + ": mass " + num(body.mass) + " kg, centreOfMass " + pointText(body.centreOfMass) +
                   " (from inertia_matrix about the reference point)");
     logUndetermined(log, name, me.dofs, split, otherwiseFrom);
     // Capytaine 3.x also stores center_of_mass: the matrix and it must tell the same story.
@@ -349,7 +338,7 @@ ImportedBody massBody(const CapytaineDataset& ds, const MatrixX& m, const BodyDo
         if (!(who == me.name || (nb == 1 && ds.centresOfMass.size() == 1))) continue;
         if ((c - body.centreOfMass).norm() > 1e-6 * std::max(1.0, c.norm()))
             log.push_back("warning: body " + name + ": the centre of mass in inertia_matrix " +
-                          point(body.centreOfMass) + " differs from the dataset's center_of_mass " + point(c) +
+                          pointText(body.centreOfMass) + " differs from the dataset's center_of_mass " + pointText(c) +
                           "; constant/bodies uses inertia_matrix's");
     }
     return body;

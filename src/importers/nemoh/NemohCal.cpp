@@ -4,6 +4,7 @@
 
 #include "core/NumberFormat.hpp"
 #include "core/Text.hpp"
+#include "importers/ImportText.hpp"
 
 namespace ofreq::import::nemoh {
 namespace {
@@ -100,10 +101,6 @@ bool samePoint(const Vector3& a, const Vector3& b) {
     return (a - b).norm() <= 1e-9 * std::max(1.0, a.norm());
 }
 
-std::string vec(const Vector3& p) {
-    return "(" + num(p.x()) + " " + num(p.y()) + " " + num(p.z()) + ")";
-}
-
 }  // namespace
 
 std::vector<double> NemohCal::directions() const {
@@ -159,7 +156,8 @@ void addMotion(const Reader& r, const NemohMode& m, std::vector<NemohMode>& moti
                                      "), expected each DOF once");
     if (isRotation(m.dof)) {
         if (nb.rotationCentre && !samePoint(*nb.rotationCentre, m.point))
-            f.fail(r.line() - 1, "found the rotation point " + vec(m.point) + ", expected " + vec(*nb.rotationCentre) +
+            f.fail(r.line() - 1, "found the rotation point " + pointText(m.point) + ", expected " +
+                                     pointText(*nb.rotationCentre) +
                                      " like the body's other rotations (oFreq solves each body at one "
                                      "reference point)");
         nb.rotationCentre = m.point;
@@ -181,11 +179,12 @@ void readForces(Reader& r, const std::vector<NemohMode>& motions, const std::str
         const NemohMode m = readMode(r, "generalised force " + std::to_string(k + 1) + " of " + body);
         const NemohMode& d = motions[static_cast<std::size_t>(k)];
         if (m.dof != d.dof || (isRotation(m.dof) && !samePoint(m.point, d.point)))
-            f.fail(r.line() - 1,
-                   "found the generalised force " + std::string(dofName(m.dof)) +
-                       (isRotation(m.dof) ? " about " + vec(m.point) : std::string()) + ", expected " +
-                       std::string(dofName(d.dof)) + (isRotation(d.dof) ? " about " + vec(d.point) : std::string()) +
-                       " like degree of freedom " + std::to_string(k + 1) + " (line " + std::to_string(d.line) + ")");
+            f.fail(r.line() - 1, "found the generalised force " + std::string(dofName(m.dof)) +
+                                     (isRotation(m.dof) ? " about " + pointText(m.point) : std::string()) +
+                                     ", expected " + std::string(dofName(d.dof)) +
+                                     (isRotation(d.dof) ? " about " + pointText(d.point) : std::string()) +
+                                     " like degree of freedom " + std::to_string(k + 1) + " (line " +
+                                     std::to_string(d.line) + ")");
     }
 }
 

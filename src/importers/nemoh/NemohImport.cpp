@@ -10,6 +10,7 @@
 #include "core/Names.hpp"
 #include "core/NumberFormat.hpp"
 #include "core/Text.hpp"
+#include "importers/ImportText.hpp"
 #include "importers/WaveNumber.hpp"
 #include "importers/nemoh/NemohCal.hpp"
 #include "importers/nemoh/NemohConventions.hpp"
@@ -22,15 +23,6 @@ namespace {
 
 std::string num(double x) {
     return formatNumber(x, 10);
-}
-std::string vec(const Vector3& v) {
-    return "(" + num(v.x()) + " " + num(v.y()) + " " + num(v.z()) + ")";
-}
-
-std::string quote(const std::string& s) {
-    std::string q = "\"";
-    for (char c : s) q += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
-    return q + "\"";
 }
 
 // "mesh\float.dat" -> "float"
@@ -140,7 +132,8 @@ void checkSameFrequencies(const TecFile& t, const TextFile& f, const std::vector
 std::optional<double> zoneDirection(const TecZone& z, const TextFile& f) {
     const auto at = z.title.find('=');
     if (at == std::string::npos)
-        f.fail(z.titleLine, "found the zone title '" + quoteInput(z.title) + "', expected 'Excitation force - beta = B deg'");
+        f.fail(z.titleLine,
+               "found the zone title '" + quoteInput(z.title) + "', expected 'Excitation force - beta = B deg'");
     const std::string rest = z.title.substr(at + 1);
     std::size_t k = rest.find_first_not_of(' ');
     if (k != std::string::npos && rest[k] == '*') return std::nullopt;
@@ -149,7 +142,8 @@ std::optional<double> zoneDirection(const TecZone& z, const TextFile& f) {
     if (k == std::string::npos ||
         !parseNumber(std::string_view(rest).substr(k, end == std::string::npos ? end : end - k), v) ||
         !std::isfinite(v))
-        f.fail(z.titleLine, "found the zone title '" + quoteInput(z.title) + "', expected 'Excitation force - beta = B deg'");
+        f.fail(z.titleLine,
+               "found the zone title '" + quoteInput(z.title) + "', expected 'Excitation force - beta = B deg'");
     return v;
 }
 
@@ -231,8 +225,8 @@ ReferencePoints referencePoints(const ImportRequest& r, const NemohCal& cal, con
             p.from[b] = "Nemoh.cal (the point of its rotational modes)";
             if (!given.empty() && (given[b] - p.at[b]).norm() > 1e-9 * std::max(1.0, p.at[b].norm()))
                 throw InputError({calFile.name(), body.line, body.line, ""},
-                                 "found the -referencePoint point " + vec(given[b]) + " for " + names[b] +
-                                     ", expected Nemoh.cal's rotation centre " + vec(p.at[b]) +
+                                 "found the -referencePoint point " + pointText(given[b]) + " for " + names[b] +
+                                     ", expected Nemoh.cal's rotation centre " + pointText(p.at[b]) +
                                      ": NEMOH computed the coefficients about it");
         } else if (!given.empty()) {
             p.at[b] = given[b];
@@ -384,23 +378,24 @@ std::vector<std::string> databaseMetadata(const NemohResults& n, std::size_t b, 
                                           const std::string& fileList, const ReferencePoints& points) {
     const NemohCal& cal = n.cal;
     return {
-        "program " + quote("NEMOH"),
-        "directory " + quote(dirLabel),
-        "files " + quote(fileList),
-        "body " + quote(std::to_string(b + 1) + " of " + std::to_string(cal.bodies.size()) + ", mesh " +
-                        cal.bodies[b].meshFile),
+        "program " + dictionaryString("NEMOH"),
+        "directory " + dictionaryString(dirLabel),
+        "files " + dictionaryString(fileList),
+        "body " + dictionaryString(std::to_string(b + 1) + " of " + std::to_string(cal.bodies.size()) + ", mesh " +
+                                   cal.bodies[b].meshFile),
         "rho " + num(cal.rho),
         "g " + num(cal.g),
         std::string("waterDepth ") + (cal.depth > 0 ? num(cal.depth) : std::string("infinite")),
-        "referencePoint " + vec(points.at[b]),
-        "referencePointFrom " + quote(points.from[b]),
-        "timeConvention " + quote("exp(-i omega t) in NEMOH ([-w^2 (M+A) - i w B + K] X = F); converted to "
-                                  "exp(+i omega t): F = |F| exp(-i angle), angle in radians"),
+        "referencePoint " + pointText(points.at[b]),
+        "referencePointFrom " + dictionaryString(points.from[b]),
+        "timeConvention " + dictionaryString("exp(-i omega t) in NEMOH ([-w^2 (M+A) - i w B + K] X = F); converted to "
+                                             "exp(+i omega t): F = |F| exp(-i angle), angle in radians"),
         "waveReferencePoint (" + num(cal.xEff) + " " + num(cal.yEff) + ")",
-        "phaseReference " + quote("NEMOH: incident wave at (XEFF, YEFF); here: at the global origin, F = |F| "
-                                  "exp(-i angle) exp(-i k (XEFF cos(beta) + YEFF sin(beta)))"),
-        "frequencyColumn " + quote(n.rad.variableText),
-        "headings " + quote("unchanged: the direction the waves travel, from +x towards +y, degrees"),
+        "phaseReference " +
+            dictionaryString("NEMOH: incident wave at (XEFF, YEFF); here: at the global origin, F = |F| "
+                             "exp(-i angle) exp(-i k (XEFF cos(beta) + YEFF sin(beta)))"),
+        "frequencyColumn " + dictionaryString(n.rad.variableText),
+        "headings " + dictionaryString("unchanged: the direction the waves travel, from +x towards +y, degrees"),
     };
 }
 
@@ -497,9 +492,9 @@ std::vector<ImportedBody> readInertia(const RunFiles& run, const NemohCal& cal, 
         if (cal.bodies[b].dofs.size() < 6) body.dofs = cal.bodies[b].dofs;
         body.hydroBody = names[b];
         body.comment = "NEMOH " + run.label + ", body " + std::to_string(b + 1) +
-                       ": Mechanics/Inertia.dat about the reference point " + vec(points.at[b]);
-        log.note(names[b] + ": mass " + num(body.mass) + " kg, centre of mass " + vec(body.centreOfMass) +
-                 " (Mechanics/Inertia.dat about " + vec(points.at[b]) + ")");
+                       ": Mechanics/Inertia.dat about the reference point " + pointText(points.at[b]);
+        log.note(names[b] + ": mass " + num(body.mass) + " kg, centre of mass " + pointText(body.centreOfMass) +
+                 " (Mechanics/Inertia.dat about " + pointText(points.at[b]) + ")");
         bodies.push_back(std::move(body));
     }
     fileList += " Mechanics/Inertia.dat";
@@ -543,7 +538,8 @@ void logRun(const NemohCal& cal, const std::vector<std::string>& names, const Re
              num(cal.xEff) + " " + num(cal.yEff) + ")");
     for (std::size_t b = 0; b < cal.bodies.size(); ++b)
         log.note("body " + std::to_string(b + 1) + " '" + names[b] + "' (mesh " + cal.bodies[b].meshFile + "): dofs " +
-                 dofList(cal.bodies[b].dofs) + ", reference point " + vec(points.at[b]) + " from " + points.from[b]);
+                 dofList(cal.bodies[b].dofs) + ", reference point " + pointText(points.at[b]) + " from " +
+                 points.from[b]);
 }
 
 void logGrid(const TecFile& rad, const Frequencies& f, const NemohCal& cal, const std::vector<std::size_t>& dorder,
@@ -617,7 +613,7 @@ ImportedCase importNemoh(const ImportRequest& r, const NemohOptions&, Log& log) 
         log.note("constant/forces written without constant/bodies (no Inertia.dat): list the forces in your bodies");
     for (HydroDatabase& db : out.databases)
         for (std::string& line : db.metadata)
-            if (line.rfind("files ", 0) == 0) line = "files " + quote(fileList);
+            if (line.rfind("files ", 0) == 0) line = "files " + dictionaryString(fileList);
     out.header = "Imported by nemohToOFreq from " + r.input;
     return out;
 }

@@ -6,7 +6,7 @@
 
 #include "core/CrossProduct.hpp"
 #include "core/NumberFormat.hpp"
-#include "importers/MessageText.hpp"
+#include "importers/ImportText.hpp"
 
 namespace ofreq::import::wamit {
 

@@ -9,6 +9,8 @@
 #include "core/CrossProduct.hpp"
 #include "core/Errors.hpp"
 #include "dictionary/Parser.hpp"
+#include "dictionary/ValueReader.hpp"
+#include "importers/ImportText.hpp"
 #include "importers/ImportedCase.hpp"
 #include "importers/ImporterMain.hpp"
 #include "importers/TextFile.hpp"
@@ -190,4 +192,22 @@ TEST(ImporterOptions, NameListsAreOneBracketedListOrBareNames) {
         EXPECT_NE(optionMessage([&] { names(bad); }).find("expected a list of names '(a b ...)'"), std::string::npos)
             << bad;
     EXPECT_NE(optionMessage([&] { names("()"); }).find("found an empty list"), std::string::npos);
+}
+
+// The one string quoting of the importers' metadata (review of issue 8: AQWA escaped only '"', NEMOH let a line
+// break through): every text reads back through the dictionary reader, a line break as a blank.
+TEST(DictionaryString, EveryTextReadsBackThroughTheDictionaryReader) {
+    const std::vector<std::pair<std::string, std::string>> texts = {
+        {"plain.LIS", "plain.LIS"},     {"a \"quoted\" name", "a \"quoted\" name"},
+        {"ends in \\", "ends in \\"},   {"C:\\runs\\box.LIS", "C:\\runs\\box.LIS"},
+        {"two\nlines\r", "two lines "}, {"", ""}};
+    for (const auto& [text, back] : texts) {
+        const dict::Dictionary d =
+            dict::parseString("file " + import::dictionaryString(text) + ";\n", "metadata", "metadata");
+        const dict::Entry* e = d.find("file");
+        ASSERT_NE(e, nullptr) << text;
+        dict::ValueReader r(*e);
+        EXPECT_EQ(r.text(), back) << text;
+        r.finish();
+    }
 }
