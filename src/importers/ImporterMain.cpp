@@ -64,6 +64,23 @@ bool finiteNumber(const std::string& s, double& v) {
     return parseNumber(s, v) && std::isfinite(v);
 }
 
+// Plausibility bounds on the physical constants and points an importer is given (docs/importers/README.md): a
+// value outside them is a typo or a unit slip (-rho 1.025 in t/m^3, -g 9810 in mm/s^2), and far outside them it
+// overflows or underflows the SI conversion (rho 1e-320 is subnormal, a coordinate of 1e308 squares to inf).
+struct OptionBounds {
+    double min, max;
+    const char* expected;  // "a water density from 1 to 1e5 kg/m^3"
+};
+constexpr OptionBounds rhoBounds{1, 1e5, "a water density from 1 to 1e5 kg/m^3"};
+constexpr OptionBounds gBounds{0.1, 100, "a gravity from 0.1 to 100 m/s^2"};
+constexpr double maxCoordinate = 1e6;  // m: a reference point within 1000 km of the origin
+
+double parseBoundedOption(const std::string& option, const std::string& text, const OptionBounds& b) {
+    const double v = parsePositiveOption(option, text);
+    if (v < b.min || v > b.max) optionError(option, "found '" + quoteInput(text) + "', expected " + b.expected);
+    return v;
+}
+
 bool takes(const ImporterSpec& spec, const std::string& option) {
     return std::find(spec.shared.begin(), spec.shared.end(), option) != spec.shared.end();
 }
@@ -99,9 +116,9 @@ void setShared(ImporterCommandLine& cl, const std::string& a, const std::string&
                                                "expected one list '((x y z) ...)' or 'NAME (x y z)' once per body");
         r.referencePoints.insert(r.referencePoints.end(), points.begin(), points.end());
     } else if (a == "-rho") {
-        r.rho = parsePositiveOption(a, value);
+        r.rho = parseBoundedOption(a, value, rhoBounds);
     } else if (a == "-g") {
-        r.g = parsePositiveOption(a, value);
+        r.g = parseBoundedOption(a, value, gBounds);
     }
 }
 
@@ -109,6 +126,23 @@ const ImporterOption* ownOption(const ImporterSpec& spec, const std::string& a) 
     for (const ImporterOption& o : spec.options)
         if (o.name == a) return &o;
     return nullptr;
+}
+
+// What the value of option `a` is, as -help names it.
+std::string optionValueName(const ImporterSpec& spec, const std::string& a) {
+    if (const ImporterOption* own = ownOption(spec, a)) return own->argument;
+    static const std::pair<const char*, const char*> shared[] = {
+        {"-case", "DIR"},
+        {"-symmetry", "xz"},
+        {"-bodies", "'(a b ...)'"},
+        {"-body", "NAME"},
+        {"-rho", "R (kg/m^3)"},
+        {"-g", "G (m/s^2)"},
+        {"-referencePoint", "'((x y z) ...)' or 'NAME (x y z)'"},
+        {"-referencePoints", "'((x y z) ...)' or 'NAME (x y z)'"}};
+    for (const auto& [name, value] : shared)
+        if (a == name) return value;
+    return "its value";
 }
 
 // Whether `a` is a shared option this importer takes.
@@ -186,18 +220,48 @@ private:
     bool kept_ = false;
 };
 
-void writeCase(const ImportRequest& r, const ImportedCase& c, const Log& log) {
+// A -case that is a file, or whose path passes a link to a missing destination (which mkdir reports as "File
+// exists"), is refused before anything is read.
+void checkCasePath(const fs::path& caseDir) {
     std::error_code ec;
-    std::cout << '\n';
-    for (const char* rel : {"constant/bodies", "constant/forces"}) {
-        const bool writes = std::string(rel) == "constant/bodies" ? !c.bodies.empty() : !c.forces.empty();
-        if (writes && fs::exists(r.caseDir / rel, ec)) std::cout << "replacing " << rel << '\n';
+    fs::path p;
+    for (const fs::path& part : caseDir) {
+        p /= part;
+        if (part.empty() || part == "." || part == ".." || part == "/") continue;
+        if (fs::symlink_status(p, ec).type() == fs::file_type::symlink && !fs::exists(p, ec))
+            optionError("-case", "found " + quoteInput(p.string()) + ", a link to the missing " +
+                                     quoteInput(fs::read_symlink(p, ec).string()) + ", expected a case directory");
     }
+    if (fs::exists(caseDir, ec) && !fs::is_directory(caseDir, ec))
+        optionError("-case", "found the file " + quoteInput(caseDir.string()) + ", expected a case directory");
+}
+
+// The targets of the write that are there already: what the log says the write replaced.
+std::vector<std::string> replacedTargets(const fs::path& caseDir, const ImportedCase& c) {
+    std::vector<std::string> targets;
+    for (const HydroDatabase& db : c.databases) targets.push_back("constant/hydroData/" + db.name);
+    if (!c.bodies.empty()) targets.push_back("constant/bodies");
+    if (!c.forces.empty()) targets.push_back("constant/forces");
+    std::vector<std::string> out;
+    std::error_code ec;
+    for (const std::string& t : targets) {
+        const fs::file_status st = fs::symlink_status(caseDir / t, ec);
+        if (st.type() == fs::file_type::not_found || ec) continue;
+        out.push_back(st.type() == fs::file_type::directory ? t + " (a folder, with all it held)" : t);
+    }
+    return out;
+}
+
+void writeCase(const ImportRequest& r, const ImportedCase& c, const Log& log) {
+    std::cout << '\n';
     checkFiniteImport(c);  // before any folder is made
+    const std::vector<std::string> replaced = replacedTargets(r.caseDir, c);
     CreatedCase folder(r.caseDir);
-    if (folder.created()) std::cout << "created the case directory " << r.caseDir.string() << '\n';
     const std::vector<std::string> written = writeImportedCase(r.caseDir, c, c.header);
     folder.keep();
+    // Said once the write has committed: a write that fails leaves the case as it was and created nothing.
+    if (folder.created()) std::cout << "created the case directory " << r.caseDir.string() << '\n';
+    for (const std::string& t : replaced) std::cout << "replaced " << t << '\n';
     for (const std::string& w : written) std::cout << "wrote " << w << '\n';
     const std::size_t warnings = log.warnings().size();
     if (warnings) std::cout << warnings << (warnings == 1 ? " warning" : " warnings") << '\n';
@@ -217,9 +281,7 @@ int run(int argc, char** argv, const ImporterSpec& spec, const ImportFunction& i
     const ImportRequest& r = cl.request;
     std::cout << spec.app << " " << OFREQ_VERSION << ": " << spec.title << "\ncase: " << r.caseDir.string() << '\n'
               << spec.inputLabel << ": " << r.input << "\n\n";
-    std::error_code ec;
-    if (fs::exists(r.caseDir, ec) && !fs::is_directory(r.caseDir, ec))
-        optionError("-case", "found the file " + quoteInput(r.caseDir.string()) + ", expected a case directory");
+    checkCasePath(r.caseDir);
     Log log = cl.notes;
     ImportedCase c;
     try {
@@ -304,6 +366,8 @@ private:
         if (k_ >= t_.size() || t_[k_] == "(" || t_[k_] == ")") bad();
         if (!finiteNumber(t_[k_], v))
             optionError(option_, "found '" + quoteInput(t_[k_]) + "', expected a finite number (m)");
+        if (std::abs(v) > maxCoordinate)
+            optionError(option_, "found '" + quoteInput(t_[k_]) + "', expected a coordinate from -1e6 to 1e6 m");
         ++k_;
         return v;
     }
@@ -345,6 +409,8 @@ namespace {
 
 // The importer's one argument (PREFIX, FILE.nc, ...), or an error for an unknown option or a second argument.
 void setInput(ImporterCommandLine& cl, const ImporterSpec& spec, const std::string& a) {
+    if (a.empty())  // '' (an unset shell variable): taken for no argument, a later one would silently win
+        optionError("", "found an empty argument, expected the " + spec.inputName + " (" + spec.app + " -help)");
     if (a.size() > 1 && a[0] == '-')
         optionError("", "found the unknown option " + quoteInput(a) + ", expected one of " + optionList(spec) + " (" +
                             spec.app + " -help lists them)");
@@ -385,6 +451,9 @@ ImporterCommandLine parseImporterCommandLine(const std::vector<std::string>& arg
         const bool flag = own && own->argument.empty();
         if (!flag && i + 1 >= args.size()) optionError(a, "found nothing after it, expected its value");
         const std::string value = flag ? "" : args[++i];
+        // '' (an unset shell variable) would be the current directory for -case and no file for -frc or -out.
+        if (!flag && value.empty())
+            optionError(a, "found an empty value, expected " + optionValueName(spec, a) + " (" + spec.app + " -help)");
         seenOnce(once, a, value);
         if (own)
             own->set(value);

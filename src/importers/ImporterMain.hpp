@@ -41,7 +41,7 @@ struct ImporterCommandLine {
 ImporterCommandLine parseImporterCommandLine(const std::vector<std::string>& args, const ImporterSpec& spec);
 
 // '(a b c)' -> names (the one name rule of core/Names, distinct); '((x y z) (x y z))', '(x y z)' or
-// 'NAME (x y z)' -> points. `option` names the option in messages.
+// 'NAME (x y z)' -> points, each coordinate from -1e6 to 1e6 m. `option` names the option in messages.
 std::vector<std::string> parseNameList(const std::string& text, const std::string& option);
 std::vector<ReferencePoint> parsePointList(const std::string& text, const std::string& option);
 

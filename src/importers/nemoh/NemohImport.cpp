@@ -179,10 +179,11 @@ void requireNoCoupling(const SquareMatrix& m, const MatrixLayout& layout, const 
 std::vector<std::string> bodyNames(const ImportRequest& r, const NemohCal& cal, const TextFile& calFile) {
     const std::size_t nb = cal.bodies.size();
     std::vector<std::string> names = r.bodies;
-    if (!names.empty() && names.size() != nb)
-        throw InputError({calFile.name(), 0, 0, ""}, "found " + std::to_string(names.size()) +
-                                                         " names in -bodies, expected " + std::to_string(nb) +
-                                                         " (the bodies of Nemoh.cal)");
+    if (!names.empty() && names.size() != nb)  // the option named as the user typed it
+        throw InputError({calFile.name(), 0, 0, ""},
+                         (r.bodiesOption == "-body" ? std::string("found one name in -body")
+                                                    : "found " + std::to_string(names.size()) + " names in -bodies") +
+                             ", expected " + std::to_string(nb) + " (the bodies of Nemoh.cal)");
     if (names.empty()) {
         std::set<std::string> seen;
         for (const NemohBody& b : cal.bodies) names.push_back(meshStem(b.meshFile));
@@ -195,9 +196,10 @@ std::vector<std::string> bodyNames(const ImportRequest& r, const NemohCal& cal, 
     // -bodies: the one rule for names that become paths (core/Names), which are also keywords of constant/bodies.
     std::set<std::string> seen;
     for (const std::string& n : names) {
-        checkKeywordPathName(n, {"", 0, 0, "-bodies"}, "body");
+        checkKeywordPathName(n, {"", 0, 0, r.bodiesOption}, "body");
         if (!seen.insert(n).second)
-            throw InputError({"", 0, 0, "-bodies"}, "found the body name '" + n + "' twice, expected distinct names");
+            throw InputError({"", 0, 0, r.bodiesOption},
+                             "found the body name '" + n + "' twice, expected distinct names");
     }
     return names;
 }

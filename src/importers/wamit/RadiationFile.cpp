@@ -68,10 +68,14 @@ std::string linesText(std::size_t a, std::size_t b) {
 }
 
 // Checks the largest mode index against what the run needs; names the line where it was found.
-int checkModeCount(const NumericFile& nf, int largest, const NumericRow* where, int expectedModes) {
+int checkModeCount(const NumericFile& nf, int largest, const NumericRow* where, int expectedModes,
+                   const std::string& bodiesOption) {
+    const std::string given = bodiesOption == "-body"
+                                  ? "the body of -body"
+                                  : "the " + std::to_string(expectedModes / 6) + " bodies of " + bodiesOption;
     if (expectedModes > 0 && largest != expectedModes)
         nf.fail(*where, "found modes up to " + std::to_string(largest) + ", expected " + std::to_string(expectedModes) +
-                            " (6 per body for the " + std::to_string(expectedModes / 6) + " bodies of -bodies)");
+                            " (6 per body for " + given + ")");
     if (largest % 6 != 0)
         nf.fail(*where, "found modes up to " + std::to_string(largest) +
                             ", expected a multiple of 6 (6 rigid-body modes per body; generalized modes are not "
@@ -146,14 +150,15 @@ void checkSamePairs(const import::TextFile& f, const FrequencyColumn& column, Ra
 
 }  // namespace
 
-RadiationData readRadiationFile(const import::TextFile& f, const FrequencyColumn& column, int expectedModes) {
+RadiationData readRadiationFile(const import::TextFile& f, const FrequencyColumn& column, int expectedModes,
+                                const std::string& bodiesOption) {
     const NumericFile nf = readNumericFile(f, {4, 5}, layout);
     RadiationData out;
     out.headerLines = nf.headerLines;
 
     int largest = 0;
     const NumericRow* largestAt = largestModeRow(nf, largest);
-    const int n = out.modes = checkModeCount(nf, largest, largestAt, expectedModes);
+    const int n = out.modes = checkModeCount(nf, largest, largestAt, expectedModes, bodiesOption);
     std::size_t blocks = 0;
     for (std::size_t k = 0; k < nf.rows.size(); ++k) blocks += k == 0 || nf.rows[k].v[0] != nf.rows[k - 1].v[0];
     checkDenseStorage(nf, *largestAt, n, static_cast<double>(n) * n * static_cast<double>(blocks),

@@ -35,9 +35,11 @@ struct RadiationData {
     std::size_t pairs = 0;               // (I,J) entries in each block
 };
 
-// expectedModes > 0: the mode count must be exactly that (6 x the bodies named on the command line);
-// otherwise any multiple of 6. Errors name the file and line.
-RadiationData readRadiationFile(const import::TextFile& f, const FrequencyColumn& column, int expectedModes);
+// expectedModes > 0: the mode count must be exactly that (6 x the bodies named on the command line, by
+// bodiesOption, the option as the user typed it: -bodies or -body); otherwise any multiple of 6. Errors name the
+// file and line.
+RadiationData readRadiationFile(const import::TextFile& f, const FrequencyColumn& column, int expectedModes,
+                                const std::string& bodiesOption = "-bodies");
 
 // "period 1.05 s", "frequency 0.2 rad/s": a first-column value as the messages and the log show it.
 std::string columnValueText(const FrequencyColumn& column, const std::string& text);

@@ -122,10 +122,10 @@ struct NumericFiles {
 
 // Non-dimensional data first: the mode count (bodies) comes from PREFIX.1.
 NumericFiles readNumericFiles(const std::string& p, const FrequencyColumn& column, int expectedModes,
-                              std::ostream& log) {
+                              const std::string& bodiesOption, std::ostream& log) {
     NumericFiles d;
     d.f1 = required(p + ".1", "WAMIT's added mass and damping output (PREFIX.1)");
-    d.radiation = readRadiationFile(*d.f1, column, expectedModes);
+    d.radiation = readRadiationFile(*d.f1, column, expectedModes, bodiesOption);
     const int n = d.radiation.modes;
     const std::string modesSource = "the " + std::to_string(n) + " modes of " + d.f1->name();
     const std::string columns = std::string(column.name()) + "s";
@@ -470,7 +470,7 @@ ImportedCase importWamit(const ImportRequest& r, const WamitOptions& o, Log& not
     const FrequencyColumn column = frequencyColumn(config);
     log << "first column of the numeric files: " << column.name()
         << (*column.unit() ? std::string(", ") + column.unit() : "") << " (" << column.source() << ")\n";
-    const NumericFiles d = readNumericFiles(p, column, 6 * static_cast<int>(r.bodies.size()), log);
+    const NumericFiles d = readNumericFiles(p, column, 6 * static_cast<int>(r.bodies.size()), r.bodiesOption, log);
     const int nb = d.radiation.modes / 6;
     const RunLog rl = readRunLog(o, p, nb, d.f1->name(), log);
 

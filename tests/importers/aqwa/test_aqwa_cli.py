@@ -82,7 +82,7 @@ def main():
         check("-body names the database and the body", p.returncode == 0 and
               os.path.isfile(os.path.join(case, "constant", "hydroData", "box")) and
               "\nbox\n{" in open(os.path.join(case, "constant", "bodies")).read())
-        check("a re-run says it replaces constant/bodies", "replacing constant/bodies" in p.stdout)
+        check("a re-run says it replaces constant/bodies", "replaced constant/bodies" in p.stdout)
 
         # From here on the case holds a good import, which every failing run must leave as it is.
         def variant(name, text, expected, fname="box.LIS"):

@@ -11,6 +11,8 @@ For each importer (WAMIT, NEMOH, AQWA, Capytaine), on its test run:
   - a case folder that cannot be made leaves none of the parents it made, a failed write into 'A/../B' removes
     A and B, and a folder of the path that was there is never removed (review of issue 8);
   - SIGTERM during the write into a created case: the folder is gone and the log, redirected, says so.
+  - the leftovers of the review of importerMain (review_leftovers): empty values and arguments, a -case through
+    a dangling link, -rho, -g and -referencePoint bounds, -body named as typed, the created/replaced lines.
 On the base commit, WAMIT, NEMOH and AQWA refused a missing case and capytaineToOFreq left the folders it made
 behind when its write failed.
 """
@@ -88,6 +90,82 @@ def signal_during_write(tool, exe, inputs, base):
     check(f"{tool}: SIGTERM came during the write at least once in 40 attempts", counted > 0)
 
 
+# The options each importer takes beyond -case (its -help).
+TAKES = {"wamitToOFreq": {"-rho", "-g", "-body", "-bodies", "-referencePoint", "-frc", "-out", "-ulen"},
+         "nemohToOFreq": {"-body", "-bodies", "-referencePoint"},
+         "aqwaToOFreq": {"-body", "-bodies"},
+         "capytaineToOFreq": {"-body", "-bodies", "-referencePoint"}}
+# Two-body runs, for the message that names -body when one name is given for two bodies.
+TWO_BODIES = {"wamitToOFreq": os.path.join(ir.ROOT, "tutorials", "oFreq", "RM3wamit", "wamit", "rm3"),
+              "nemohToOFreq": os.path.join(ir.IMPORTERS_TESTS, "nemoh", "data", "twoBodies")}
+
+
+def review_leftovers(tool, exe, inputs, base):
+    """Leftovers of the review of importerMain (issue 8), each refused at once with one message naming the option,
+    nothing written: an empty value of any option (-case '' failed late, -frc '' and -out '' were ignored), an
+    empty argument (silently dropped), a -case through a link to a missing destination (said "File exists"),
+    -rho, -g and -referencePoint beyond physical bounds (1e-320, 1e300, 1e308 were taken); -body named as typed
+    (WAMIT and NEMOH said -bodies); the "created"/"replacing" lines only after the write committed."""
+    def refused(what, args, *expected, case="refused"):
+        p = subprocess.run([exe, "-case", case] + args, cwd=base, capture_output=True, text=True, timeout=120)
+        check(f"{tool}: {what} is refused at once",
+              one_error(p, tool) and all(e in p.stderr for e in expected)
+              and not os.path.exists(os.path.join(base, "refused")), p.stderr[:300])
+
+    p = subprocess.run([exe, "-case", ""] + inputs, cwd=base, capture_output=True, text=True, timeout=120)
+    check(f"{tool}: -case '' is refused at once", one_error(p, tool) and "-case: found an empty value" in p.stderr
+          and "read" not in p.stdout, p.stderr[:300] + p.stdout[-200:])
+    for option in sorted(TAKES[tool]):
+        refused(f"{option} ''", [option, ""] + inputs, f"{option}: found an empty value, expected")
+    refused("an empty argument", [""] + inputs, "found an empty argument, expected the")
+    refused("an empty argument after the input", inputs + [""], "found an empty argument, expected the")
+    os.symlink("nowhere", os.path.join(base, "dangling"))
+    for case in ("dangling", os.path.join("dangling", "case")):
+        refused(f"-case {case} (a link to a missing folder)", inputs,
+                "-case: found dangling, a link to the missing nowhere", case=case)
+    if "-rho" in TAKES[tool]:
+        for value in ("1e-320", "0.5", "1e6"):
+            refused(f"-rho {value}", ["-rho", value] + inputs, f"-rho: found '{value}', expected a water density "
+                    "from 1 to 1e5 kg/m^3")
+        for value in ("1e300", "0.01", "101"):
+            refused(f"-g {value}", ["-g", value] + inputs, f"-g: found '{value}', expected a gravity from 0.1 to "
+                    "100 m/s^2")
+    if "-referencePoint" in TAKES[tool]:
+        for value in ("1e308 0 0", "(0 -2e6 0)"):
+            refused(f"-referencePoint '{value}'", ["-referencePoint", value] + inputs,
+                    "-referencePoint: found '", "', expected a coordinate from -1e6 to 1e6 m")
+    if tool in TWO_BODIES:
+        refused("-body NAME for a two-body run", ["-body", "a", TWO_BODIES[tool]], "-body")
+        p = subprocess.run([exe, "-case", "refused", "-body", "a", TWO_BODIES[tool]], cwd=base, capture_output=True,
+                           text=True, timeout=120)
+        check(f"{tool}: -body NAME for a two-body run is not called -bodies", "-bodies" not in p.stderr, p.stderr)
+
+    # A failed write into a case it would create, and into a case with constant/bodies: no line says it created
+    # or replaced anything.
+    p = run(exe, long_case(), inputs, base)
+    check(f"{tool}: a failed write does not say it created the case",
+          one_error(p, tool) and "created the case directory" not in p.stdout, p.stdout[-300:])
+    case = os.path.join(base, "inTheWay")
+    ir.fresh_case(case)
+    with open(os.path.join(case, "constant", "hydroData"), "w") as f:
+        f.write("a file in the way of the folder constant/hydroData\n")
+    p = run(exe, "inTheWay", inputs, base)
+    check(f"{tool}: a failed write does not say it replaced constant/bodies",
+          one_error(p, tool) and "replac" not in p.stdout, p.stdout[-300:])
+    # A folder of the user's at constant/hydroData/<body> is replaced, and the log says so.
+    p = run(exe, "again", inputs, base)
+    hydro = os.path.join(base, "again", "constant", "hydroData")
+    body = sorted(os.listdir(hydro))[0]
+    os.remove(os.path.join(hydro, body))
+    os.makedirs(os.path.join(hydro, body))
+    with open(os.path.join(hydro, body, "notes"), "w") as f:
+        f.write("the user's\n")
+    p = run(exe, "again", inputs, base)
+    check(f"{tool}: a folder at constant/hydroData/{body} is replaced with a line that says so",
+          p.returncode == 0 and f"replaced constant/hydroData/{body} (a folder, with all it held)" in p.stdout
+          and os.path.isfile(os.path.join(hydro, body)), p.stderr + p.stdout[-300:])
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--bin", required=True, help="the folder of the importers")
@@ -133,6 +211,7 @@ def main():
               one_error(p, tool) and os.path.isdir(os.path.join(base, "theirs"))
               and os.listdir(os.path.join(base, "theirs")) == [], p.stderr[:300])
         signal_during_write(tool, exe, inputs, base)
+        review_leftovers(tool, exe, inputs, base)
         # The input's path is written into the case files: a newline or a quote in it is refused (review of issue 8:
         # a newline put raw lines into constant/bodies).
         for what, bad in (("a newline", "inj\nFoamFile { bogus 1; }\nx"), ("a quote", 'a"b')):

@@ -106,7 +106,7 @@ def main():
 
         p = run([imp, "-case", case, "-bodies", "(a b)", "twoBodies"], cwd=args.data)
         check("-bodies names the databases", p.returncode == 0 and os.path.isfile(os.path.join(case, "constant/hydroData/b")))
-        check("a re-run says it replaces constant/bodies", "replacing constant/bodies" in p.stdout)
+        check("a re-run says it replaces constant/bodies", "replaced constant/bodies" in p.stdout)
         # NEMOH v2 wrote Results/ (capital R).
         v2 = os.path.join(tmp, "v2")
         shutil.copytree(os.path.join(args.data, "singleBody"), v2)

@@ -90,8 +90,9 @@ CASES = [
      ["tanker.3:100: found Re(X4) 1.0E+308", "is inf in SI units", "finite excitation of body body1"]),
     ("1e308 in .hst (inf after rho g ULEN^2)", edit("tanker.hst", lambda l: l[:14] + [replace_field(l[14], 2, "1.0E+308")] + l[15:]), [],
      ["tanker.hst:15: found Cbar(3,3) 1.0E+308", "is inf in SI units", "finite hydrostaticStiffness of body body1"]),
-    ("-rho 1e306 (B = Bbar rho omega ULEN^3 overflows)", None, ["-rho", "1e306"],
-     ["tanker.1:", "is inf in SI units", "of body body1"]),
+    # -rho 1e306 (B = Bbar rho omega ULEN^3 would overflow) is refused by the bounds of -rho (README.md).
+    ("-rho 1e306 (beyond the bounds of -rho)", None, ["-rho", "1e306"],
+     ["-rho: found '1e306', expected a water density from 1 to 1e5 kg/m^3"]),
     ("mode 7 in a one-body .1", edit("tanker.1", lambda l: [replace_field(l[0], 2, "7")] + l[1:]), [],
      ["tanker.1:1: found modes up to 7, expected a multiple of 6"]),
     ("two -bodies for a one-body run", None, ["-bodies", "(a b)"],
