@@ -68,6 +68,11 @@ add_test(NAME absorbedPower
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_power.py --ofreq $<TARGET_FILE:oFreq>)
 add_test(NAME seaStateStatistics
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_statistics.py --ofreq $<TARGET_FILE:oFreq>)
+# Attacks on the output function objects: bad outputs, points, power and waves files, edge runs, a re-run with
+# another output set, SIGKILL and SIGTERM during the write of each output kind.
+add_test(NAME functionObjectAttack
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_function_object_attack.py
+          --bin $<TARGET_FILE_DIR:oFreq>)
 
 # oFreqPlot writes its figures for a real case (tests/plot).
 add_subdirectory(plot)

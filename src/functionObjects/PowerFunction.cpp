@@ -2,6 +2,7 @@
 // postProcessing/power/<absorber>.dat.
 #include <iostream>
 
+#include "core/NumberFormat.hpp"
 #include "functionObjects/FunctionObject.hpp"
 #include "writers/FiniteCheck.hpp"
 #include "writers/PostWriters.hpp"
@@ -26,16 +27,21 @@ public:
         const CaseModel& model = run.model;
         const std::vector<double>& w = model.control.frequencies;
         shared.absorbedPower.assign(w.size(), {});
-        for (std::size_t f = 0; f < w.size(); ++f)
+        for (std::size_t f = 0; f < w.size(); ++f) {
+            // rho g^2 / (4 omega) overflows for a huge rho or g, or a tiny omega: the capture width would be 0.
+            const double flux = w[f] > 0 ? energyFlux(power_, w[f]) : 0.0;
+            if (!std::isfinite(flux))
+                notFinite("the energy flux rho g^2 / (4 omega) of constant/power", flux,
+                          " at " + formatNumber(w[f], 10) + " rad/s");
             for (const Absorber& a : power_.absorbers) {
                 const VectorX& pw = shared.absorbedPower[f].emplace_back(
                     absorbedPower(model, run.results.layout, a, w[f], run.results.motion[f]));
-                const double flux = w[f] > 0 ? energyFlux(power_, w[f]) : 0.0;
                 for (Eigen::Index j = 0; j < pw.size(); ++j)
                     if (!std::isfinite(pw(j)) || (flux > 0 && !std::isfinite(pw(j) / flux)))
                         notFinite("the power (or capture width) of absorber " + a.name, pw(j) / (flux > 0 ? flux : 1.0),
                                   atFrequency(w[f], model.control.directions[static_cast<std::size_t>(j)]));
             }
+        }
     }
 
     void write(std::vector<OutputTarget>& targets) const override {

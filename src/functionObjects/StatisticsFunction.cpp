@@ -199,6 +199,8 @@ private:
                 }
         if (!shared.power) return r;
         r.energyFlux = seaStateEnergyFlux(model, run, *shared.power);
+        if (!std::isfinite(r.energyFlux))
+            notFinite("the energy flux J of constant/power", r.energyFlux, " in sea state " + run.state.name);
         for (std::size_t a = 0; a < shared.power->absorbers.size(); ++a) {
             const double pm = r.power.emplace_back(seaStateAbsorbedPower(model, run, shared.absorbedPower, a));
             if (!std::isfinite(pm) || (r.energyFlux > 0 && !std::isfinite(pm / r.energyFlux)))

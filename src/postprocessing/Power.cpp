@@ -35,7 +35,11 @@ PowerSettings readPower(const std::filesystem::path& caseDir, const CaseModel& m
         a.allowOnly({"forces"});
         Absorber absorber{e.keyword(), dict::readWordList(a.lookup("forces"))};
         if (absorber.forces.empty()) throw InputError(a.lookup("forces").location(), "found an empty list, expected the absorber's forces");
+        std::unordered_set<std::string_view> named;
         for (const std::string& f : absorber.forces) {
+            if (!named.insert(f).second)
+                throw InputError(a.lookup("forces").location(), "found the force " + f +
+                                                                    " twice in the absorber, expected each force once");
             if (active.count(f))
                 throw InputError(a.lookup("forces").location(), "found the active force " + f +
                                                                     ", expected reactive or crossBody forces (an active force absorbs no power of its own)");
