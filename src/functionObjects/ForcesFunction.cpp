@@ -8,31 +8,33 @@ namespace ofreq {
 
 namespace {
 
+// The force balance of every body at the run's f-th frequency, each value checked to be finite.
+std::vector<BodyForces> forcesAt(const SolvedRun& run, std::size_t f) {
+    const CaseModel& model = run.model;
+    const double omega = model.control.frequencies[f];
+    std::vector<BodyForces> forces;
+    for (std::size_t b = 0; b < model.bodies.size(); ++b) {
+        forces.push_back(bodyForces(model, run.results.layout, b, omega, run.results.motion[f]));
+        const Body& body = model.bodies[b];
+        eachCategory(forces[b], [&](const char* category, const std::string& name, const MatrixXc& v) {
+            checkValues(v, model, omega, [&](Eigen::Index i) {
+                return "the forces (" + std::string(category) + (name.empty() ? "" : " " + name) + ") on " +
+                       bodyDof(body, static_cast<std::size_t>(i));
+            });
+        });
+    }
+    return forces;
+}
+
 class ForcesFunction : public FunctionObject {
 public:
     void execute(const SolvedRun& run, SharedResults&) override {
-        run_ = &run;
-        const CaseModel& model = run.model;
-        forces_.resize(model.control.frequencies.size());
-        for (std::size_t f = 0; f < forces_.size(); ++f) {
-            const double omega = model.control.frequencies[f];
-            for (std::size_t b = 0; b < model.bodies.size(); ++b) {
-                forces_[f].push_back(bodyForces(model, run.results.layout, b, omega, run.results.motion[f]));
-                const Body& body = model.bodies[b];
-                eachCategory(forces_[f][b], [&](const char* category, const std::string& name, const MatrixXc& v) {
-                    checkValues(v, model, omega, [&](Eigen::Index i) {
-                        return "the forces (" + std::string(category) + (name.empty() ? "" : " " + name) +
-                               ") on body " + body.name + ", DOF " +
-                               std::string(dofName(body.dofs[static_cast<std::size_t>(i)]));
-                    });
-                });
-            }
-        }
+        for (std::size_t f = 0; f < run.model.control.frequencies.size(); ++f) forces_.push_back(forcesAt(run, f));
     }
 
-    void write(std::vector<OutputTarget>& targets) const override {
-        const CaseModel& model = run_->model;
-        const std::vector<std::string>& names = run_->folderNames;
+    void write(const SolvedRun& run, const SharedResults&, std::vector<OutputTarget>& targets) const override {
+        const CaseModel& model = run.model;
+        const std::vector<std::string>& names = run.folderNames;
         OutputTarget table{"postProcessing/forces", {}};
         for (std::size_t f = 0; f < names.size(); ++f)
             targets[f].files.push_back(
@@ -44,14 +46,11 @@ public:
     }
 
 private:
-    const SolvedRun* run_ = nullptr;
     std::vector<std::vector<BodyForces>> forces_;  // [frequency][body]
 };
 
 }  // namespace
 
-std::unique_ptr<FunctionObject> newForces() {
-    return std::make_unique<ForcesFunction>();
-}
+extern const FunctionObjectMaker newForces = makeFunctionObject<ForcesFunction>;
 
 }  // namespace ofreq

@@ -40,9 +40,25 @@ public:
     // (SolveError); what a later output uses goes to `shared`.
     virtual void execute(const SolvedRun& run, SharedResults& shared) = 0;
     // Appends its files to the frequency folders (targets[0 .. nFrequencies - 1]) and adds its postProcessing
-    // targets. The files' text is made from what execute computed, when the transaction writes them: the function
-    // object and the run outlive the commit.
-    virtual void write(std::vector<OutputTarget>& targets) const = 0;
+    // targets, for the run and shared results it executed on. The files' text is made from what execute computed,
+    // when the transaction writes them: the function object, `run` and `shared` (FunctionObjects holds them)
+    // outlive the commit, so the text functions may keep references to them.
+    virtual void write(const SolvedRun& run, const SharedResults& shared, std::vector<OutputTarget>& targets) const = 0;
 };
+
+// What the table of FunctionObjects.cpp calls to make a function object. Each output's file defines its own, with
+// external linkage, after its class: `extern const FunctionObjectMaker newPoints = makeFunctionObject<PointsFunction>;`
+// (a constant initialisation: ready before any code runs).
+using FunctionObjectMaker = std::unique_ptr<FunctionObject> (*)();
+
+template <class F>
+std::unique_ptr<FunctionObject> makeFunctionObject() {
+    return std::make_unique<F>();
+}
+
+// "body <name>, DOF <dof>": how a message names the i-th DOF of a body.
+inline std::string bodyDof(const Body& body, std::size_t i) {
+    return "body " + body.name + ", DOF " + std::string(dofName(body.dofs[i]));
+}
 
 }  // namespace ofreq

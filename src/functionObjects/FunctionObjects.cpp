@@ -10,30 +10,31 @@
 
 namespace ofreq {
 
-// The outputs, one line each. A new output is a class derived from FunctionObject in its own file, here its
-// function that makes it, and its line in the table; the order of the table is the order of the postProcessing
-// targets (append, so that existing cases stay byte-identical). The response quantities (motion, velocity,
-// acceleration, derivative<N>) are all one function object, newResponses, which comes first.
-std::unique_ptr<FunctionObject> newResponses();
-std::unique_ptr<FunctionObject> newPoints();
-std::unique_ptr<FunctionObject> newForces();
-std::unique_ptr<FunctionObject> newPower();
-std::unique_ptr<FunctionObject> newStatistics();
-std::unique_ptr<FunctionObject> newNaturalFrequencies();
+// The outputs, one line each. A new output is a class derived from FunctionObject in its own file, which defines
+// its maker (`extern const FunctionObjectMaker newName = makeFunctionObject<NameFunction>;`), here the declaration
+// of that maker and its line in the table; the order of the table is the order of the postProcessing targets
+// (append, so that existing cases stay byte-identical). The response quantities (motion, velocity, acceleration,
+// derivative<N>) are all one function object, newResponses, which comes first.
+extern const FunctionObjectMaker newResponses;
+extern const FunctionObjectMaker newPoints;
+extern const FunctionObjectMaker newForces;
+extern const FunctionObjectMaker newPower;
+extern const FunctionObjectMaker newStatistics;
+extern const FunctionObjectMaker newNaturalFrequencies;
 
 namespace {
 
 struct FunctionObjectType {
-    const char* name;  // in controlDict's outputs
-    std::unique_ptr<FunctionObject> (*make)();
+    const char* name;                 // in controlDict's outputs
+    const FunctionObjectMaker* make;  // defined in the output's file (a pointer: read when called, not before)
 };
 
 const FunctionObjectType functionObjectTypes[] = {
-    {"points", newPoints},
-    {"forces", newForces},
-    {"power", newPower},
-    {"statistics", newStatistics},
-    {"naturalFrequencies", newNaturalFrequencies},
+    {"points", &newPoints},
+    {"forces", &newForces},
+    {"power", &newPower},
+    {"statistics", &newStatistics},
+    {"naturalFrequencies", &newNaturalFrequencies},
 };
 
 [[noreturn]] void unknownOutput(const std::string& name, const SourceLocation& where) {
@@ -69,7 +70,7 @@ FunctionObjects::FunctionObjects(const CaseModel& model) : model_(model) {
     }
     functions_.push_back(newResponses());
     for (const FunctionObjectType& t : functionObjectTypes)
-        if (model.control.has(t.name)) functions_.push_back(t.make());
+        if (model.control.has(t.name)) functions_.push_back((*t.make)());
     for (const auto& f : functions_) f->read(model, shared_);
     checkOutputFits(model, shared_.points.size());  // a run too big for the disk is refused now, not after hours
     folderNames_ = frequencyFolderNames(model.control.frequencies);
@@ -84,7 +85,7 @@ void FunctionObjects::execute(const GlobalAssembler& assembler, const RunResults
 std::vector<OutputTarget> FunctionObjects::targets() const {
     std::vector<OutputTarget> targets;
     for (const std::string& n : folderNames_) targets.push_back({n, {}});
-    for (const auto& f : functions_) f->write(targets);
+    for (const auto& f : functions_) f->write(*run_, shared_, targets);
     return targets;
 }
 

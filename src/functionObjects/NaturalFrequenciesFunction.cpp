@@ -14,7 +14,6 @@ namespace {
 class NaturalFrequenciesFunction : public FunctionObject {
 public:
     void execute(const SolvedRun& run, SharedResults&) override {
-        run_ = &run;
         natural_ = naturalFrequencies(run.assembler);
         const NaturalFrequencies& natural = natural_;
         std::printf("\nnatural frequencies (%zu modes, %d without restoring):\n", natural.modes.size(),
@@ -42,20 +41,17 @@ public:
         }
     }
 
-    void write(std::vector<OutputTarget>& targets) const override {
+    void write(const SolvedRun& run, const SharedResults&, std::vector<OutputTarget>& targets) const override {
         targets.push_back({"postProcessing/naturalFrequencies",
-                           {{"", [this] { return naturalFrequenciesFile(run_->model, run_->results, natural_); }}}});
+                           {{"", [this, &run] { return naturalFrequenciesFile(run.model, run.results, natural_); }}}});
     }
 
 private:
-    const SolvedRun* run_ = nullptr;
     NaturalFrequencies natural_;
 };
 
 }  // namespace
 
-std::unique_ptr<FunctionObject> newNaturalFrequencies() {
-    return std::make_unique<NaturalFrequenciesFunction>();
-}
+extern const FunctionObjectMaker newNaturalFrequencies = makeFunctionObject<NaturalFrequenciesFunction>;
 
 }  // namespace ofreq

@@ -18,8 +18,6 @@ public:
     }
 
     void execute(const SolvedRun& run, SharedResults& shared) override {
-        run_ = &run;
-        shared_ = &shared;
         const CaseModel& model = run.model;
         const std::vector<BodyPoint>& points = shared.points;
         const std::size_t nF = model.control.frequencies.size();
@@ -41,10 +39,9 @@ public:
             }
     }
 
-    void write(std::vector<OutputTarget>& targets) const override {
-        const CaseModel& model = run_->model;
-        const std::vector<std::string>& names = run_->folderNames;
-        const SharedResults& shared = *shared_;
+    void write(const SolvedRun& run, const SharedResults& shared, std::vector<OutputTarget>& targets) const override {
+        const CaseModel& model = run.model;
+        const std::vector<std::string>& names = run.folderNames;
         for (std::size_t k = 0; k < model.control.outputs.size(); ++k) {
             const Quantity q = model.control.outputs[k];
             OutputTarget table{"postProcessing/points/" + q.name(), {}};
@@ -60,16 +57,10 @@ public:
             targets.push_back(std::move(table));
         }
     }
-
-private:
-    const SolvedRun* run_ = nullptr;
-    const SharedResults* shared_ = nullptr;
 };
 
 }  // namespace
 
-std::unique_ptr<FunctionObject> newPoints() {
-    return std::make_unique<PointsFunction>();
-}
+extern const FunctionObjectMaker newPoints = makeFunctionObject<PointsFunction>;
 
 }  // namespace ofreq

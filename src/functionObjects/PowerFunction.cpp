@@ -22,8 +22,6 @@ public:
     }
 
     void execute(const SolvedRun& run, SharedResults& shared) override {
-        run_ = &run;
-        shared_ = &shared;
         const CaseModel& model = run.model;
         const std::vector<double>& w = model.control.frequencies;
         shared.absorbedPower.assign(w.size(), {});
@@ -44,10 +42,10 @@ public:
         }
     }
 
-    void write(std::vector<OutputTarget>& targets) const override {
-        const CaseModel& model = run_->model;
-        const std::vector<std::string>& names = run_->folderNames;
-        const std::vector<std::vector<VectorX>>& absorbed = shared_->absorbedPower;
+    void write(const SolvedRun& run, const SharedResults& shared, std::vector<OutputTarget>& targets) const override {
+        const CaseModel& model = run.model;
+        const std::vector<std::string>& names = run.folderNames;
+        const std::vector<std::vector<VectorX>>& absorbed = shared.absorbedPower;
         OutputTarget table{"postProcessing/power", {}};
         for (std::size_t f = 0; f < names.size(); ++f)
             targets[f].files.push_back({"power", [this, &model, &names, &absorbed, f] {
@@ -61,14 +59,10 @@ public:
 
 private:
     PowerSettings power_;
-    const SolvedRun* run_ = nullptr;
-    const SharedResults* shared_ = nullptr;
 };
 
 }  // namespace
 
-std::unique_ptr<FunctionObject> newPower() {
-    return std::make_unique<PowerFunction>();
-}
+extern const FunctionObjectMaker newPower = makeFunctionObject<PowerFunction>;
 
 }  // namespace ofreq

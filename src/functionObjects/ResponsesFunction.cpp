@@ -11,7 +11,6 @@ class ResponsesFunction : public FunctionObject {
 public:
     // The values are the motions times (i omega)^v, made as each file is written: nothing to keep.
     void execute(const SolvedRun& run, SharedResults&) override {
-        run_ = &run;
         const CaseModel& model = run.model;
         for (std::size_t f = 0; f < model.control.frequencies.size(); ++f) {
             const double omega = model.control.frequencies[f];
@@ -21,20 +20,19 @@ public:
                     const Body& body = model.bodies[b];
                     checkValues(v.middleRows(run.results.layout.offset[b], static_cast<Eigen::Index>(body.dofs.size())),
                                 model, omega, [&](Eigen::Index i) {
-                                    return q.name() + " of body " + body.name + ", DOF " +
-                                           std::string(dofName(body.dofs[static_cast<std::size_t>(i)]));
+                                    return q.name() + " of " + bodyDof(body, static_cast<std::size_t>(i));
                                 });
                 }
             }
         }
     }
 
-    void write(std::vector<OutputTarget>& targets) const override {
-        const CaseModel& model = run_->model;
-        const RunResults& results = run_->results;
-        for (std::size_t f = 0; f < run_->folderNames.size(); ++f)
+    void write(const SolvedRun& run, const SharedResults&, std::vector<OutputTarget>& targets) const override {
+        const CaseModel& model = run.model;
+        const RunResults& results = run.results;
+        for (std::size_t f = 0; f < run.folderNames.size(); ++f)
             for (Quantity q : model.control.outputs)
-                targets[f].files.push_back({q.name(), [&model, &results, f, q, name = run_->folderNames[f]] {
+                targets[f].files.push_back({q.name(), [&model, &results, f, q, name = run.folderNames[f]] {
                                                 return responseFile(model, results, f, q, name);
                                             }});
         for (Quantity q : model.control.outputs) {
@@ -45,15 +43,10 @@ public:
             targets.push_back(std::move(t));
         }
     }
-
-private:
-    const SolvedRun* run_ = nullptr;
 };
 
 }  // namespace
 
-std::unique_ptr<FunctionObject> newResponses() {
-    return std::make_unique<ResponsesFunction>();
-}
+extern const FunctionObjectMaker newResponses = makeFunctionObject<ResponsesFunction>;
 
 }  // namespace ofreq

@@ -91,10 +91,6 @@ void checkStatistics(const std::vector<ResponseStatistics>& st, const std::strin
     }
 }
 
-std::string bodyDof(const Body& body, std::size_t i) {
-    return "body " + body.name + ", DOF " + std::string(dofName(body.dofs[i]));
-}
-
 class StatisticsFunction : public FunctionObject {
 public:
     // constant/waves: the sea states, each with its weights over the case's directions and the share of its m0
@@ -124,14 +120,12 @@ public:
     }
 
     void execute(const SolvedRun& run, SharedResults& shared) override {
-        run_ = &run;
-        shared_ = &shared;
         for (const SeaStateRun& state : seaStates_) results_.push_back(compute(run, shared, state));
     }
 
-    void write(std::vector<OutputTarget>& targets) const override {
-        const CaseModel& model = run_->model;
-        const SharedResults& shared = *shared_;
+    void write(const SolvedRun& solved, const SharedResults& shared,
+               std::vector<OutputTarget>& targets) const override {
+        const CaseModel& model = solved.model;
         for (std::size_t s = 0; s < seaStates_.size(); ++s) {
             const SeaStateRun& run = seaStates_[s];
             const SeaStateResults& r = results_[s];
@@ -212,14 +206,10 @@ private:
 
     std::vector<SeaStateRun> seaStates_;
     std::vector<SeaStateResults> results_;  // [sea state]
-    const SolvedRun* run_ = nullptr;
-    const SharedResults* shared_ = nullptr;
 };
 
 }  // namespace
 
-std::unique_ptr<FunctionObject> newStatistics() {
-    return std::make_unique<StatisticsFunction>();
-}
+extern const FunctionObjectMaker newStatistics = makeFunctionObject<StatisticsFunction>;
 
 }  // namespace ofreq
