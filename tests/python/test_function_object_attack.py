@@ -217,6 +217,30 @@ def test_edge_runs(args, work):
           "a sea state that one frequency reaches: written, with the coverage warning", r.stderr)
 
 
+def test_sea_state_edges(args, work):
+    """The trapezoidal rule over the frequencies sorted (the run's order is the user's): statistics of a shuffled
+    list equal those of the sorted one byte for byte. A duration shorter than Tz (no up-crossing expected) gives a
+    most probable maximum of 0, as without a duration (docs/output.md)."""
+    stats = {}
+    for name, freqs in (("sorted", "0.5 0.7 1 1.5 2 2.5"), ("shuffled", "2.5 0.5 1.5 1 0.7 2")):
+        c = make(os.path.join(work, name), control="frequencies (%s); directions (0 30);\n"
+                 "outputs (motion points power statistics);\n" % freqs)
+        r = ofreq(args, c)
+        folder = os.path.join(c, "postProcessing", "statistics", "storm")
+        stats[name] = {n: open(os.path.join(folder, n), "rb").read() for n in sorted(os.listdir(folder))} \
+            if r.returncode == 0 else None
+    check(stats["sorted"] is not None and stats["sorted"] == stats["shuffled"],
+          "statistics of a shuffled frequency list equal those of the sorted list")
+    c = make(os.path.join(work, "short"), control=CONTROL % "motion statistics",
+             **{"constant/waves": "s { spectrum JONSWAP; Hs 2; Tp 6; duration 0.5; }\n"})
+    r = ofreq(args, c)
+    text = open(os.path.join(c, "postProcessing", "statistics", "s", "motion")).read() if r.returncode == 0 else ""
+    mpm = re.findall(r"mostProbableMaximum\s+\(([^)]*)\)", text)
+    tz = [float(v) for line in re.findall(r"\bTz\s+\(([^)]*)\)", text) for v in line.split()]
+    check(len(mpm) == 2 and all(float(v) == 0 for line in mpm for v in line.split()) and tz and min(tz) > 0.5,
+          "a duration shorter than Tz: most probable maximum 0", text[-400:])
+
+
 def test_singular_mass(args, work):
     c = os.path.join(work, "singular")
     bodies = "one { mass 100; inertia (0 0 0 0 0 0); centreOfMass (0 0 0); dofs (heave pitch); forces (k1); }\n"
@@ -328,7 +352,8 @@ def main():
     args = ap.parse_args()
     work = tempfile.mkdtemp(prefix="oFreq-foattack-")
     try:
-        for test in (test_bad_outputs, test_bad_files, test_bad_values, test_edge_runs, test_singular_mass,
+        for test in (test_bad_outputs, test_bad_files, test_bad_values, test_edge_runs, test_sea_state_edges,
+                     test_singular_mass,
                      test_rerun, test_interrupted):
             test(args, work)
     finally:
