@@ -289,9 +289,10 @@ def many_points(n):
 
 
 def test_interrupted(args, work):
-    """For each output kind: SIGKILL at the start of the staging and of the commit, and SIGTERM during the staging,
-    of a write of (velocity K) at 240 frequencies over (motion K) at 200: after the kill and the recovery (a run
-    that fails on its input), and right after SIGTERM, the case holds exactly the old or the new output."""
+    """For each output kind K: SIGKILL and SIGTERM at the start of the staging and of the commit of a write of
+    (velocity K) at 240 frequencies over (motion K) at 200: after the kill and the recovery (a run that fails on its
+    input), and right after SIGTERM, the case holds exactly the old or the new output, the new one when the journal
+    (the commit point) was there when the signal was sent."""
     rng = random.Random(8)
     run_args = argparse.Namespace(bin=args.bin)
     landed = {}
@@ -306,7 +307,7 @@ def test_interrupted(args, work):
             check(r.returncode == 0, "%s: the clean %s run succeeds" % (kind, name), r.stderr)
         trees = {name: tt.outputs_of(tt.tree(ref)) for name, ref in refs.items()}
         for attempt, (how, phase) in enumerate((("SIGKILL", "staging"), ("SIGKILL", "commit"),
-                                                ("SIGTERM", "staging"))):
+                                                ("SIGTERM", "staging"), ("SIGTERM", "commit"))):
             case = os.path.join(work, "%s%d" % (kind, attempt))
             shutil.rmtree(case, ignore_errors=True)
             shutil.copytree(refs["old"], case)
@@ -318,6 +319,7 @@ def test_interrupted(args, work):
             while p.poll() is None and not marker() and time.monotonic() - t < 60:
                 time.sleep(0.0002)
             time.sleep(rng.uniform(0, 0.002))
+            committed = os.path.exists(os.path.join(case, ".oFreq-journal"))  # the write is decided: the new output
             p.send_signal(signal.SIGKILL if how == "SIGKILL" else signal.SIGTERM)
             code, _, err = tt.finish_run(p)
             left = tt.debris(case)
@@ -338,7 +340,7 @@ def test_interrupted(args, work):
                 check(r.returncode == 1 and "bogusKeyword" in r.stderr and tt.debris(case) == [] and
                       (not left or "recovered the case" in r.stdout), tag + ": the next run recovers the case")
             now = tt.outputs_of(tt.tree(case))
-            expect = ["new"] if where == "journal" else ["old", "new"]
+            expect = ["new"] if where == "journal" or committed else ["old", "new"]
             check(any(now == trees[e] for e in expect), tag + ": the case holds exactly the %s output"
                   % " or the ".join(expect))
     print("      interruptions found the case with: %s" % landed)
