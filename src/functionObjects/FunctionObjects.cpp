@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 #include <unordered_set>
 
 #include "writers/CaseOutput.hpp"
@@ -83,6 +84,7 @@ void FunctionObjects::execute(const GlobalAssembler& assembler, const RunResults
 }
 
 std::vector<OutputTarget> FunctionObjects::targets() const {
+    if (!run_) throw std::logic_error("FunctionObjects: the outputs are written before they were executed");
     std::vector<OutputTarget> targets;
     for (const std::string& n : folderNames_) targets.push_back({n, {}});
     for (const auto& f : functions_) f->write(*run_, shared_, targets);

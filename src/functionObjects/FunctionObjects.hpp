@@ -27,7 +27,8 @@ public:
     // what was written.
     void write(const WriteLog& log) const;
 
-    // The targets of every output: the frequency folders first (one per frequency), then the postProcessing ones.
+    // The targets of every output: the frequency folders first (one per frequency), then the postProcessing ones
+    // (after execute; std::logic_error before).
     std::vector<OutputTarget> targets() const;
 
 private:
