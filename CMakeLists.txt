@@ -50,7 +50,7 @@ target_compile_options(ofreqBuildOptions INTERFACE -Wall -Wextra -Wpedantic)
 # What every module uses: errors, aliases, DOFs, number formatting, quoting input in messages, reading input
 # files at the trust boundary, the log, the one write transaction.
 add_library(ofreqCore STATIC src/core/Text.cpp src/core/RegularFile.cpp src/core/Names.cpp src/core/CaseLock.cpp
-  src/core/CaseTransaction.cpp src/core/Log.cpp src/core/Dofs.cpp src/core/NumberFormat.cpp)
+  src/core/CaseTransaction.cpp src/core/Log.cpp src/core/Dofs.cpp src/core/NumberFormat.cpp src/core/FoamHeader.cpp)
 target_include_directories(ofreqCore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(ofreqCore PUBLIC Eigen3::Eigen ofreqBuildOptions)
 target_compile_definitions(ofreqCore PUBLIC OFREQ_VERSION="${PROJECT_VERSION}")

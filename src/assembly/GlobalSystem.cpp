@@ -9,6 +9,7 @@
 #include "assembly/MomentumMatrix.hpp"
 #include "assembly/UserForces.hpp"
 #include "core/Errors.hpp"
+#include "core/NumberFormat.hpp"
 
 namespace ofreq {
 
@@ -65,14 +66,8 @@ void GlobalAssembler::assembleOrders(double omega, FrequencySystem& ws, bool act
 
 namespace {
 
-std::string text(double v) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.10g", v);
-    return buf;
-}
-
 std::string vectorText(const Vector3& v) {
-    return "(" + text(v.x()) + " " + text(v.y()) + " " + text(v.z()) + ")";
+    return "(" + formatG(v.x(), 10) + " " + formatG(v.y(), 10) + " " + formatG(v.z(), 10) + ")";
 }
 
 }  // namespace
@@ -89,7 +84,7 @@ void GlobalAssembler::reportNonFiniteConstant() const {
         const bool atCentre = body.centreOfMass.cwiseAbs().maxCoeff() >= body.referencePoint.cwiseAbs().maxCoeff();
         throw InputError(atCentre ? body.centreOfMassAt : body.referencePointAt,
                          "found centreOfMass " + vectorText(body.centreOfMass) + " and referencePoint " +
-                             vectorText(body.referencePoint) + " with mass " + text(body.mass) +
+                             vectorText(body.referencePoint) + " with mass " + formatG(body.mass, 10) +
                              " kg, for which the mass matrix about the referencePoint (m |r|^2, eq. 4.1) is not finite;"
                              " expected coordinates in m whose squares times the mass are finite");
     }
@@ -109,7 +104,7 @@ void GlobalAssembler::reportNonFiniteConstant() const {
         for (const UserForceSums::Cross& c : sums.cross)
             for (const MatrixX& m : c.orders) finite = finite && m.allFinite();
         if (!finite)
-            throw InputError(largest, "found coefficients of size " + text(size) + " on body " + body.name +
+            throw InputError(largest, "found coefficients of size " + formatG(size, 10) + " on body " + body.name +
                                           " whose sum with the body's other forces of the same order is not finite;"
                                           " expected coefficients whose sums are finite");
     }
@@ -138,9 +133,9 @@ void GlobalAssembler::reportNonFinite(double omega, const FrequencySystem& ws) c
                 }
                 if (k != 0 && !std::isfinite(power * k))
                     throw InputError(model_.control.frequenciesAt,
-                                     "found the frequency " + text(omega) + " rad/s, at which omega^" +
+                                     "found the frequency " + formatG(omega, 10) + " rad/s, at which omega^" +
                                          std::to_string(v) + " times the order-" + std::to_string(v) + " coefficient " +
-                                         text(k) + " (" + rowLabel(i) + ", " + rowLabel(j) +
+                                         formatG(k, 10) + " (" + rowLabel(i) + ", " + rowLabel(j) +
                                          ") is not finite; expected frequencies at which the equation of motion's "
                                          "coefficients are finite");
             }
@@ -148,7 +143,7 @@ void GlobalAssembler::reportNonFinite(double omega, const FrequencySystem& ws) c
     for (Eigen::Index i = 0; i < ws.termMagnitude.rows(); ++i)
         if (!ws.termMagnitude.row(i).allFinite())
             throw InputError(model_.control.frequenciesAt,
-                             "found the frequency " + text(omega) + " rad/s, at which the terms of the equation of " +
+                             "found the frequency " + formatG(omega, 10) + " rad/s, at which the terms of the equation of " +
                                  rowLabel(i) +
                                  " sum to a value that is not finite; expected frequencies at which "
                                  "the equation of motion's coefficients are finite");
@@ -159,9 +154,9 @@ void GlobalAssembler::reportNonFinite(double omega, const FrequencySystem& ws) c
         const Body& body = model_.bodies[b];
         const SourceLocation where = !body.activeForces.empty() ? body.activeForces.front().where : body.where;
         throw InputError(where, "found active forces on " + rowLabel(i) + " (user forces and wave excitation) at " +
-                                    text(omega) + " rad/s whose sum is not finite; expected finite sums");
+                                    formatG(omega, 10) + " rad/s whose sum is not finite; expected finite sums");
     }
-    throw SolveError("the equation of motion at " + text(omega) + " rad/s has non-finite coefficients");
+    throw SolveError("the equation of motion at " + formatG(omega, 10) + " rad/s has non-finite coefficients");
 }
 
 std::pair<double, double> GlobalAssembler::frequencyRange() const {

@@ -146,57 +146,79 @@ std::runtime_error damagedJournal(int line, const std::string& why) {
                               stagingPrefix + "* folders by hand");
 }
 
+// One line of a journal being parsed, split at its first space: `word rest`.
+struct JournalLine {
+    int number;
+    std::string text, word, rest;
+    std::runtime_error damaged(const std::string& why) const { return damagedJournal(number, why); }
+    std::size_t count(const std::string& s) const {
+        std::size_t v = 0;
+        const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+        if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size()) throw damaged("found " + quoteInput(text));
+        return v;
+    }
+    std::string casePath(const std::string& path) const {
+        if (!safeRelativePath(path)) throw damaged("found the path " + quoteInput(path) + ", expected one inside the case");
+        return path;
+    }
+};
+
+void journalProcess(const JournalLine& l, Journal& j) { j.pid = static_cast<pid_t>(l.count(l.rest)); }
+
+void journalStaging(const JournalLine& l, Journal& j) {
+    if (stagingPid(l.rest) == 0 || l.rest.rfind(stagingPrefix, 0) != 0)
+        throw l.damaged("found the staging folder " + quoteInput(l.rest) + ", expected " + stagingPrefix + "<pid>");
+    j.staging = l.rest;
+    j.stagingLine = l.number;
+}
+
+void journalMakeDir(const JournalLine& l, Journal& j) {
+    j.steps.push_back({Journal::Kind::makeDir, 0, l.casePath(l.rest), l.number});
+}
+
+// `place K path` / `remove K path`: K is the staged entry (or the place in .old) of the case path.
+void journalMove(const JournalLine& l, Journal& j) {
+    const std::size_t sp = l.rest.find(' ');
+    const std::size_t k = l.count(l.rest.substr(0, sp));
+    const std::string path = l.casePath(sp == std::string::npos ? "" : l.rest.substr(sp + 1));
+    j.steps.push_back({l.word == "place" ? Journal::Kind::place : Journal::Kind::remove, k, path, l.number});
+}
+
+// The journal's lines by their first word: the inverse of journalText.
+using JournalLineReader = void (*)(const JournalLine&, Journal&);
+constexpr std::pair<std::string_view, JournalLineReader> journalLineReaders[] = {
+    {"process", journalProcess}, {"staging", journalStaging}, {"mkdir", journalMakeDir},
+    {"place", journalMove},      {"remove", journalMove},
+};
+
 Journal parseJournal(const std::string& text) {
     Journal j;
     std::size_t at = 0;
     int line = 0;
     bool ended = false;
-    auto damaged = [&](const std::string& why) { return damagedJournal(line, why); };
     while (at < text.size()) {
         const std::size_t end = text.find('\n', at);
-        if (end == std::string::npos) throw damaged("the last line is incomplete");
-        const std::string l = text.substr(at, end - at);
+        if (end == std::string::npos) throw damagedJournal(line, "the last line is incomplete");
+        JournalLine l{++line, text.substr(at, end - at), {}, {}};
         at = end + 1;
-        ++line;
-        if (ended) throw damaged("found " + quoteInput(l) + " after end");
-        const std::size_t sp = l.find(' ');
-        const std::string word = l.substr(0, sp);
-        const std::string rest = sp == std::string::npos ? "" : l.substr(sp + 1);
-        auto number = [&](const std::string& s, std::size_t& v) {
-            const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-            if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size())
-                throw damaged("found " + quoteInput(l));
-        };
+        if (ended) throw l.damaged("found " + quoteInput(l.text) + " after end");
+        const std::size_t sp = l.text.find(' ');
+        l.word = l.text.substr(0, sp);
+        l.rest = sp == std::string::npos ? "" : l.text.substr(sp + 1);
+        const auto reader = std::find_if(std::begin(journalLineReaders), std::end(journalLineReaders),
+                                         [&](const auto& r) { return r.first == l.word; });
         if (line == 1) {
-            if (l != "oFreq journal 1") throw damaged("found " + quoteInput(l) + ", expected oFreq journal 1");
-        } else if (word == "process") {
-            std::size_t v = 0;
-            number(rest, v);
-            j.pid = static_cast<pid_t>(v);
-        } else if (word == "staging") {
-            if (stagingPid(rest) == 0 || rest.rfind(stagingPrefix, 0) != 0)
-                throw damaged("found the staging folder " + quoteInput(rest) + ", expected " + stagingPrefix + "<pid>");
-            j.staging = rest;
-            j.stagingLine = line;
-        } else if (word == "mkdir") {
-            if (!safeRelativePath(rest))
-                throw damaged("found the path " + quoteInput(rest) + ", expected one inside the case");
-            j.steps.push_back({Journal::Kind::makeDir, 0, rest, line});
-        } else if (word == "place" || word == "remove") {
-            const std::size_t sp2 = rest.find(' ');
-            std::size_t k = 0;
-            number(rest.substr(0, sp2), k);
-            const std::string path = sp2 == std::string::npos ? "" : rest.substr(sp2 + 1);
-            if (!safeRelativePath(path))
-                throw damaged("found the path " + quoteInput(path) + ", expected one inside the case");
-            j.steps.push_back({word == "place" ? Journal::Kind::place : Journal::Kind::remove, k, path, line});
-        } else if (l == "end") {
+            if (l.text != "oFreq journal 1")
+                throw l.damaged("found " + quoteInput(l.text) + ", expected oFreq journal 1");
+        } else if (reader != std::end(journalLineReaders)) {
+            reader->second(l, j);
+        } else if (l.text == "end") {
             ended = true;
         } else {
-            throw damaged("found " + quoteInput(l));
+            throw l.damaged("found " + quoteInput(l.text));
         }
     }
-    if (!ended || j.staging.empty()) throw damaged("it has no end line");  // written whole and renamed: never torn
+    if (!ended || j.staging.empty()) throw damagedJournal(line, "it has no end line");  // written whole and renamed: never torn
     return j;
 }
 
@@ -439,73 +461,97 @@ CaseTransaction::CaseTransaction(fs::path caseDir, WriteLog log)
     recoverLocked(caseDir_, log_);
 }
 
-void CaseTransaction::commit(const std::vector<OutputTarget>& targets, const std::vector<std::string>& removals) {
-    Journal j;
-    j.pid = ::getpid();
-    j.staging = stagingPrefix + std::to_string(j.pid);
-    const fs::path staging = caseDir_ / j.staging;
-    const fs::path journalPath = caseDir_ / caseJournalName;
-    const StopSignals stopSignals;
-    try {
-        makeDir(staging, j.staging);
-        for (std::size_t k = 0; k < targets.size(); ++k) {
-            const OutputTarget& t = targets[k];
-            const fs::path fresh = staging / std::to_string(k);
-            if (t.files.size() == 1 && t.files[0].name.empty()) {
-                writeNewFile(fresh, t.files[0].text(), t.path);
-                if (pendingSignal != 0) throw Interrupted();
-                continue;
-            }
-            makeDir(fresh, t.path);
-            for (const OutputFile& f : t.files) {
-                const std::string shown = t.path + "/" + f.name;
-                for (std::size_t at = f.name.find('/'); at != std::string::npos; at = f.name.find('/', at + 1))
-                    makeDir(fresh / f.name.substr(0, at), t.path + "/" + f.name.substr(0, at));
-                writeNewFile(fresh / f.name, f.text(), shown);
-                if (pendingSignal != 0) throw Interrupted();
+namespace {
+
+// Every target written in full into the staging folder, as <staging>/<k> (a file, or a folder of files).
+void stageTargets(const fs::path& staging, const std::vector<OutputTarget>& targets) {
+    for (std::size_t k = 0; k < targets.size(); ++k) {
+        const OutputTarget& t = targets[k];
+        const fs::path fresh = staging / std::to_string(k);
+        if (t.files.size() == 1 && t.files[0].name.empty()) {
+            writeNewFile(fresh, t.files[0].text(), t.path);
+            if (pendingSignal != 0) throw Interrupted();
+            continue;
+        }
+        makeDir(fresh, t.path);
+        for (const OutputFile& f : t.files) {
+            const std::string shown = t.path + "/" + f.name;
+            for (std::size_t at = f.name.find('/'); at != std::string::npos; at = f.name.find('/', at + 1))
+                makeDir(fresh / f.name.substr(0, at), t.path + "/" + f.name.substr(0, at));
+            writeNewFile(fresh / f.name, f.text(), shown);
+            if (pendingSignal != 0) throw Interrupted();
+        }
+    }
+}
+
+// The journal's steps: the folders of the case the targets need, then each place and each removal.
+void planSteps(const fs::path& caseDir, Journal& j, const std::vector<OutputTarget>& targets,
+               const std::vector<std::string>& removals) {
+    std::set<std::string> planned;  // the folders of the case the targets need, made in the commit
+    for (const OutputTarget& t : targets)
+        for (std::size_t at = t.path.find('/'); at != std::string::npos; at = t.path.find('/', at + 1)) {
+            const std::string parent = t.path.substr(0, at);
+            if (!planned.count(parent) && !lexists(caseDir / parent)) {
+                planned.insert(parent);
+                j.steps.push_back({Journal::Kind::makeDir, 0, parent});
             }
         }
+    for (std::size_t k = 0; k < targets.size(); ++k) j.steps.push_back({Journal::Kind::place, k, targets[k].path});
+    for (std::size_t k = 0; k < removals.size(); ++k) j.steps.push_back({Journal::Kind::remove, k, removals[k]});
+    for (const Journal::Step& st : j.steps)
+        if (!safeRelativePath(st.path))
+            throw std::runtime_error("found the output path " + quoteInput(st.path) + ", expected a path inside the case");
+}
+
+// Up to the commit point: a failure (or a signal) removes the staging folder and leaves the case as it was.
+void stageAndJournal(const fs::path& caseDir, Journal& j, const std::vector<OutputTarget>& targets,
+                     const std::vector<std::string>& removals, const WriteLog& log) {
+    const fs::path staging = caseDir / j.staging;
+    try {
+        makeDir(staging, j.staging);
+        stageTargets(staging, targets);
         makeDir(staging / ".old", j.staging + "/.old");
-        std::set<std::string> planned;  // the folders of the case the targets need, made in the commit
-        for (const OutputTarget& t : targets)
-            for (std::size_t at = t.path.find('/'); at != std::string::npos; at = t.path.find('/', at + 1)) {
-                const std::string parent = t.path.substr(0, at);
-                if (!planned.count(parent) && !lexists(caseDir_ / parent)) {
-                    planned.insert(parent);
-                    j.steps.push_back({Journal::Kind::makeDir, 0, parent});
-                }
-            }
-        for (std::size_t k = 0; k < targets.size(); ++k) j.steps.push_back({Journal::Kind::place, k, targets[k].path});
-        for (std::size_t k = 0; k < removals.size(); ++k) j.steps.push_back({Journal::Kind::remove, k, removals[k]});
-        for (const Journal::Step& st : j.steps)
-            if (!safeRelativePath(st.path))
-                throw std::runtime_error("found the output path " + quoteInput(st.path) +
-                                         ", expected a path inside the case");
+        planSteps(caseDir, j, targets, removals);
         flushPath(staging, j.staging, true);
         if (pendingSignal != 0) throw Interrupted();
         writeNewFile(staging / "journal", journalText(j), j.staging + "/journal");
         flushPath(staging / "journal", j.staging + "/journal");
         // The commit point: from here the write is decided.
-        movePath(staging / "journal", journalPath, j.staging + "/journal", caseJournalName);
+        movePath(staging / "journal", caseDir / caseJournalName, j.staging + "/journal", caseJournalName);
     } catch (const std::exception& e) {
         removeTree(staging);
-        if (pendingSignal != 0) dieOfSignal(pendingSignal, log_, "removed the staging folder, the case is as it was", true);
+        if (pendingSignal != 0) dieOfSignal(pendingSignal, log, "removed the staging folder, the case is as it was", true);
         throw std::runtime_error(std::string(e.what()) + " (the case is as it was)");
     }
+}
+
+// After the commit point: every step done, or every step undone and the journal removed.
+void rollForwardOrBack(const fs::path& caseDir, const Journal& j) {
     try {
-        flushPath(caseDir_, "the case");
-        rollForward(caseDir_, j, false);
+        flushPath(caseDir, "the case");
+        rollForward(caseDir, j, false);
     } catch (const std::exception& e) {
         try {
-            rollBack(caseDir_, j);
-            if (::unlink(journalPath.c_str()) != 0) fail("remove", caseJournalName, errno);
+            rollBack(caseDir, j);
+            if (::unlink((caseDir / caseJournalName).c_str()) != 0) fail("remove", caseJournalName, errno);
         } catch (const std::exception& undo) {
             throw std::runtime_error(std::string(e.what()) + "; undoing the write failed too (" + undo.what() +
                                      "): the next oFreq run on the case completes it");
         }
-        removeTree(staging);
+        removeTree(caseDir / j.staging);
         throw std::runtime_error(std::string(e.what()) + " (the case is as it was)");
     }
+}
+
+}  // namespace
+
+void CaseTransaction::commit(const std::vector<OutputTarget>& targets, const std::vector<std::string>& removals) {
+    Journal j;
+    j.pid = ::getpid();
+    j.staging = stagingPrefix + std::to_string(j.pid);
+    const StopSignals stopSignals;
+    stageAndJournal(caseDir_, j, targets, removals, log_);
+    rollForwardOrBack(caseDir_, j);
     // Every step is done: a failure from here on leaves a complete case (and at most a staging folder).
     try {
         finish(caseDir_, j);

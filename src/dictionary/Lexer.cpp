@@ -63,6 +63,9 @@ void Lexer::skipLineEnd() {
     i_ += (s_[i_] == '\r' && i_ + 1 < s_.size() && s_[i_ + 1] == '\n') ? 2 : 1;
 }
 
+// The one function over the size and complexity limits (tests/quality/check_code_shape.py, issue 8): one
+// switch over the character classes (space, comment, punctuation, string, word) reads best as one table, and
+// splitting it would scatter the shared cursor i_ and line_ over helpers that each need all of it.
 Token Lexer::next() {
     const std::string& s = s_;
     const std::size_t n = s.size();

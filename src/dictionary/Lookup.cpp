@@ -1,14 +1,10 @@
 #include "dictionary/Lookup.hpp"
 
-#include <cstdio>
+#include "core/NumberFormat.hpp"
 
 namespace ofreq::dict {
 
-std::string defaultText(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.10g", v);
-    return buf;
-}
+std::string defaultText(double v) { return formatG(v, 10); }
 
 std::string defaultText(int v) {
     return std::to_string(v);

@@ -247,22 +247,17 @@ private:
         scopes_.pop_back();
     }
 
+    // The tokens of a value up to its ';', with '(' ')' balanced and `$macro`s expanded; a value that stops at the
+    // end of the file, a '}' or a '{' is a missing ';' or ')', said so at the line where it is missing.
     void parseValue(Entry& e, Frame& f, const Dictionary& d) {
         std::vector<int> openLines;  // lines of the '(' not yet closed
         auto& out = e.tokens();
         for (;;) {
             const Token& t = f.next();
             if (t.kind == Token::Kind::Invalid) fail(t, e.path(), t.invalidMessage());
-            if (t.kind == Token::Kind::End) {
-                if (!openLines.empty())
-                    fail(t, e.path(), "found the end of the file, expected ')' to close the '(' opened at line " +
-                                          std::to_string(openLines.back()));
-                fail(t, e.path(), "found the end of the file, expected ';' after the value of " + e.keyword());
-            }
+            if (t.kind == Token::Kind::End) unterminatedValue(e, t, openLines, "the end of the file");
             if (t.isPunct(';')) {
-                if (!openLines.empty())
-                    fail(t, e.path(), "found ';', expected ')' to close the '(' opened at line " +
-                                          std::to_string(openLines.back()));
+                if (!openLines.empty()) failUnclosed(e, t, openLines, "';'");
                 e.setLastLine(t.line);
                 return;
             }
@@ -276,46 +271,72 @@ private:
                 if (openLines.empty()) fail(t, e.path(), "found ')' with no '(' to close");
                 openLines.pop_back();
             } else if (t.isPunct('}')) {
-                if (!openLines.empty())
-                    fail(t, e.path(), "found '}', expected ')' to close the '(' opened at line " +
-                                          std::to_string(openLines.back()));
-                fail(t, e.path(), "found '}', expected ';' after the value of " + e.keyword() +
-                                      (out.empty() ? std::string() : " (is a ';' missing at the end of line " +
-                                                                         std::to_string(out.back().line) + "?)"));
+                unterminatedValue(e, t, openLines, "'}'");
             } else if (t.isPunct('{')) {
-                // `mass 5 <newline> float {`: the last word is the next sub-dictionary's keyword, so the ';' is
-                // missing after the token before it.
-                if (out.size() < 2) fail(t, e.path(), "found '{' inside the value of " + e.keyword() + ", expected a value");
-                const Token& before = out[out.size() - 2];
-                throw InputError({before.file ? before.file->displayName : std::string(), before.line, before.line,
-                                  e.path()},
-                                 "found '{' on line " + std::to_string(t.line) + " inside the value of " + e.keyword() +
-                                     ", expected ';' (is a ';' missing at the end of line " +
-                                     std::to_string(before.line) + "?)");
+                braceInsideValue(e, t);
             } else if (t.kind == Token::Kind::Word && t.text.size() > 1 && t.text.front() == '$') {
-                const Entry* m = resolveMacro(t.text.substr(1), t, e.path());
-                if (m->isDict()) {
-                    // `key $dict;` copies the dictionary; anywhere else a dictionary cannot stand.
-                    if (!out.empty() || !f.peek().isPunct(';'))
-                        fail(t, e.path(),
-                             "found $" + quoteInput(t.text.substr(1)) +
-                                 ", a dictionary, inside a value; expected a value macro");
-                    spendMacroTokens(sizeOf(m->dict()), t, e.path());
-                    f.next();
-                    auto copy = std::make_unique<Dictionary>(m->dict());
-                    e.setDict(std::move(copy));
-                    e.rescope(d.path());
-                    e.setLastLine(t.line);
-                    return;
-                }
-                spendMacroTokens(m->tokens().size(), t, e.path());
-                out.insert(out.end(), m->tokens().begin(), m->tokens().end());
+                if (expandValueMacro(e, f, d, t)) return;
                 continue;
             }
             if (out.size() == out.capacity() && out.size() >= reserveFrom)
                 out.reserve(out.size() + 1 + f.tokensToSemicolon());  // t, and what follows it
             out.push_back(t);
         }
+    }
+
+    [[noreturn]] static void failUnclosed(const Entry& e, const Token& t, const std::vector<int>& openLines,
+                                          const char* found) {
+        fail(t, e.path(),
+             std::string("found ") + found + ", expected ')' to close the '(' opened at line " +
+                 std::to_string(openLines.back()));
+    }
+
+    // The value ends at `found` (the end of the file, or a '}') before its ')' or ';'.
+    [[noreturn]] static void unterminatedValue(const Entry& e, const Token& t, const std::vector<int>& openLines,
+                                               const char* found) {
+        if (!openLines.empty()) failUnclosed(e, t, openLines, found);
+        const auto& out = e.tokens();
+        const bool atEnd = t.kind == Token::Kind::End;
+        fail(t, e.path(),
+             std::string("found ") + found + ", expected ';' after the value of " + e.keyword() +
+                 (atEnd || out.empty() ? std::string()
+                                       : " (is a ';' missing at the end of line " + std::to_string(out.back().line) +
+                                             "?)"));
+    }
+
+    // `mass 5 <newline> float {`: the last word is the next sub-dictionary's keyword, so the ';' is
+    // missing after the token before it.
+    [[noreturn]] static void braceInsideValue(const Entry& e, const Token& t) {
+        const auto& out = e.tokens();
+        if (out.size() < 2) fail(t, e.path(), "found '{' inside the value of " + e.keyword() + ", expected a value");
+        const Token& before = out[out.size() - 2];
+        throw InputError({before.file ? before.file->displayName : std::string(), before.line, before.line, e.path()},
+                         "found '{' on line " + std::to_string(t.line) + " inside the value of " + e.keyword() +
+                             ", expected ';' (is a ';' missing at the end of line " + std::to_string(before.line) +
+                             "?)");
+    }
+
+    // `$name` inside a value: the tokens of the value `name`, or, as the whole value, a copy of the dictionary
+    // `name` (true: the entry is complete).
+    bool expandValueMacro(Entry& e, Frame& f, const Dictionary& d, const Token& t) {
+        auto& out = e.tokens();
+        const Entry* m = resolveMacro(t.text.substr(1), t, e.path());
+        if (m->isDict()) {
+            // `key $dict;` copies the dictionary; anywhere else a dictionary cannot stand.
+            if (!out.empty() || !f.peek().isPunct(';'))
+                fail(t, e.path(),
+                     "found $" + quoteInput(t.text.substr(1)) + ", a dictionary, inside a value; expected a value macro");
+            spendMacroTokens(sizeOf(m->dict()), t, e.path());
+            f.next();
+            auto copy = std::make_unique<Dictionary>(m->dict());
+            e.setDict(std::move(copy));
+            e.rescope(d.path());
+            e.setLastLine(t.line);
+            return true;
+        }
+        spendMacroTokens(m->tokens().size(), t, e.path());
+        out.insert(out.end(), m->tokens().begin(), m->tokens().end());
+        return false;
     }
 
     // `$name;` in the place of an entry: merges the entries of dictionary `name` here.

@@ -149,22 +149,28 @@ double readNumber(const Entry& e) {
     return v;
 }
 
-double readPositive(const Entry& e, std::string_view what) {
+namespace {
+
+// The whole value a number that `admits` accepts; else "found X, expected <kind> <what>" (e.g. a positive mass).
+template <class Admits>
+double readNumberThat(const Entry& e, const char* kind, std::string_view what, Admits admits) {
     ValueReader r(e);
     const Token& t = r.peek();
-    const double v = r.number(std::string("a positive ") + std::string(what));
-    if (!(v > 0)) r.fail(t, "found " + std::string(t.text) + ", expected a positive " + std::string(what));
+    const std::string expected = std::string(kind) + std::string(what);
+    const double v = r.number(expected);
+    if (!admits(v)) r.fail(t, "found " + std::string(t.text) + ", expected " + expected);
     r.finish();
     return v;
 }
 
+}  // namespace
+
+double readPositive(const Entry& e, std::string_view what) {
+    return readNumberThat(e, "a positive ", what, [](double v) { return v > 0; });
+}
+
 double readNonNegative(const Entry& e, std::string_view what) {
-    ValueReader r(e);
-    const Token& t = r.peek();
-    const double v = r.number(std::string("a non-negative ") + std::string(what));
-    if (v < 0) r.fail(t, "found " + std::string(t.text) + ", expected a non-negative " + std::string(what));
-    r.finish();
-    return v;
+    return readNumberThat(e, "a non-negative ", what, [](double v) { return !(v < 0); });
 }
 
 std::string readWord(const Entry& e) {
@@ -174,23 +180,28 @@ std::string readWord(const Entry& e) {
     return w;
 }
 
-std::vector<double> readNumberList(const Entry& e) {
+namespace {
+
+// `( item item ... )`, the whole value, each item read by `item(r)`: the one shape of every list reader below.
+template <class T, class ReadItem>
+std::vector<T> readList(const Entry& e, const char* what, ReadItem item) {
     ValueReader r(e);
-    r.open("a list of numbers");
-    std::vector<double> v;
+    r.open(what);
+    std::vector<T> v;
     v.reserve(r.countItems());
-    while (!r.closeIfNext()) v.push_back(r.number("a number or ')'"));
+    while (!r.closeIfNext()) v.emplace_back(item(r));
     r.finish();
     return v;
 }
 
+}  // namespace
+
+std::vector<double> readNumberList(const Entry& e) {
+    return readList<double>(e, "a list of numbers", [](ValueReader& r) { return r.number("a number or ')'"); });
+}
+
 std::vector<std::string> readWordList(const Entry& e) {
-    ValueReader r(e);
-    r.open("a list of names");
-    std::vector<std::string> v;
-    while (!r.closeIfNext()) v.emplace_back(r.word("a name or ')'"));
-    r.finish();
-    return v;
+    return readList<std::string>(e, "a list of names", [](ValueReader& r) { return r.word("a name or ')'"); });
 }
 
 void readNumbersInto(ValueReader& r, double* out, std::size_t n, std::string_view what) {
@@ -220,13 +231,7 @@ Complex readComplex(const Entry& e) {
 }
 
 std::vector<Complex> readComplexList(const Entry& e) {
-    ValueReader r(e);
-    r.open("a list of complex numbers ((re im) ...)");
-    std::vector<Complex> v;
-    v.reserve(r.countItems());
-    while (!r.closeIfNext()) v.push_back(r.complex());
-    r.finish();
-    return v;
+    return readList<Complex>(e, "a list of complex numbers ((re im) ...)", [](ValueReader& r) { return r.complex(); });
 }
 
 void readMatrixInto(ValueReader& r, Eigen::Ref<MatrixX> m, std::string_view what) {

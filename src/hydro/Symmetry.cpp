@@ -2,19 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
+#include "core/NumberFormat.hpp"
 #include "hydro/HydroDatabase.hpp"
 
 namespace ofreq {
 
 namespace {
-
-std::string fmt(double x, const char* format = "%.10g") {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, format, x);
-    return buf;
-}
 
 // The worst contradiction of the symmetry found so far: its size relative to the threshold, and what it is.
 struct Worst {
@@ -42,15 +36,15 @@ void checkCouplings(const MatrixX& m, const MatrixX& rowDiag, const MatrixX& col
             if (v / threshold <= worst.excess) continue;
             worst.excess = v / threshold;
             worst.what = term + "(" + std::string(dofName(di)) + ", " + std::string(dofName(dj)) +
-                         ") = " + fmt(m(i, j), "%.4g") + at + ", " +
-                         (scale > 0 ? fmt(v / scale, "%.2e") +
+                         ") = " + formatG(m(i, j), 4) + at + ", " +
+                         (scale > 0 ? formatE(v / scale, 2) +
                                           " of the geometric mean of the two DOFs' diagonal terms (more than 1e-3)"
                                     : "where a diagonal term is 0");
         }
 }
 
 std::string atFrequency(double omega) {
-    return " at " + fmt(omega) + " rad/s";
+    return " at " + formatG(omega, 10) + " rad/s";
 }
 
 std::optional<std::string> warningText(const HydroDatabase& db, const Worst& worst) {
@@ -102,12 +96,12 @@ std::optional<HeadingSource> headingSource(const std::vector<double>& directions
 
 std::string headingCoverage(const std::vector<double>& directions, HydroSymmetry symmetry) {
     const double first = directions.front(), last = directions.back();
-    std::string s = "its range [" + fmt(first) + ", " + fmt(last) + "] degrees";
+    std::string s = "its range [" + formatG(first, 10) + ", " + formatG(last, 10) + "] degrees";
     // The mirrored range [-last, -first], shifted by whole turns to start in [first, first + 360).
     double lo = -last;
     lo += 360.0 * std::ceil((first - lo) / 360.0);
     if (lo >= first + 360.0) lo -= 360.0;
-    const std::string mirrored = "[" + fmt(lo) + ", " + fmt(lo + (last - first)) + "] degrees (+ 360 k)";
+    const std::string mirrored = "[" + formatG(lo, 10) + ", " + formatG(lo + (last - first), 10) + "] degrees (+ 360 k)";
     if (symmetry == HydroSymmetry::xz) return s + " or, by its symmetry xz, the mirrored range " + mirrored;
     return s + " (a database of a hull symmetric about the xz plane may declare `symmetry xz;` to cover also " +
            mirrored + ", docs/hydro-data.md)";
@@ -146,9 +140,9 @@ std::optional<std::string> symmetryWarning(const HydroDatabase& db, const std::v
                 ++worst.count;
                 if (v / threshold <= worst.excess) continue;
                 worst.excess = v / threshold;
-                worst.what = "the " + std::string(dofName(d)) + " excitation at heading " + fmt(beta) + " degrees" +
-                             atFrequency(db.frequencies[static_cast<std::size_t>(k)]) + " is " + fmt(v, "%.4g") + ", " +
-                             fmt(v / even, "%.2e") +
+                worst.what = "the " + std::string(dofName(d)) + " excitation at heading " + formatG(beta, 10) + " degrees" +
+                             atFrequency(db.frequencies[static_cast<std::size_t>(k)]) + " is " + formatG(v, 4) + ", " +
+                             formatE(v / even, 2) +
                              " of the largest surge, heave or pitch excitation there (more than 1e-3; a heading "
                              "along x drives no sway, roll or yaw of a symmetric hull)";
             }

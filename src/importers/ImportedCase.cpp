@@ -9,6 +9,7 @@
 
 #include "core/CrossProduct.hpp"
 #include "core/Errors.hpp"
+#include "core/FoamHeader.hpp"
 #include "core/NumberFormat.hpp"
 #include "core/Text.hpp"
 
@@ -100,8 +101,7 @@ std::string vec(const Vector3& v) {
 }
 
 std::string foamHeader(const char* cls, const char* location, const std::string& object) {
-    return std::string("FoamFile\n{\n    version     2.0;\n    format      ascii;\n    class       ") + cls +
-           ";\n    location    \"" + location + "\";\n    object      " + object + ";\n}\n";
+    return foamFileHeader(cls, location, object);
 }
 
 constexpr const char* inertiaNames[6] = {"Ixx", "Ixy", "Ixz", "Iyy", "Iyz", "Izz"};

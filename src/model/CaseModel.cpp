@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <memory>
 #include <set>
@@ -10,6 +9,7 @@
 #include <unordered_set>
 
 #include "core/Names.hpp"
+#include "core/NumberFormat.hpp"
 #include "core/Text.hpp"
 #include "dictionary/Parser.hpp"
 #include "dictionary/ValueReader.hpp"
@@ -39,19 +39,13 @@ std::string CaseModel::bodyList() const {
 
 namespace {
 
-std::string fmt(double x) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.10g", x);
-    return buf;
-}
-
 void checkRange(const std::vector<double>& grid, const std::vector<double>& values, const SourceLocation& where,
                 const std::string& bodyName, const char* what, const char* unit) {
     for (double v : values)
         if (!bracket(grid, v))
-            throw InputError(where, std::string("found the run's ") + what + " " + fmt(v) + " " + unit +
+            throw InputError(where, std::string("found the run's ") + what + " " + formatG(v, 10) + " " + unit +
                                         " outside the hydrodynamic database of body " + bodyName + ", expected a " +
-                                        what + " in its range [" + fmt(grid.front()) + ", " + fmt(grid.back()) + "] " +
+                                        what + " in its range [" + formatG(grid.front(), 10) + ", " + formatG(grid.back(), 10) + "] " +
                                         unit);
 }
 
@@ -70,16 +64,16 @@ void attachHydro(Body& body, const HydroDatabase& db, const dict::Entry& hydroEn
     const double tol = 1e-9 * std::max(1.0, body.referencePoint.norm());
     if ((db.referencePoint - body.referencePoint).norm() > tol)
         throw InputError(db.referencePointAt,
-                         "found the database reference point (" + fmt(db.referencePoint.x()) + " " +
-                             fmt(db.referencePoint.y()) + " " + fmt(db.referencePoint.z()) +
-                             "), which differs from the referencePoint (" + fmt(body.referencePoint.x()) + " " +
-                             fmt(body.referencePoint.y()) + " " + fmt(body.referencePoint.z()) + ") of body " +
+                         "found the database reference point (" + formatG(db.referencePoint.x(), 10) + " " +
+                             formatG(db.referencePoint.y(), 10) + " " + formatG(db.referencePoint.z(), 10) +
+                             "), which differs from the referencePoint (" + formatG(body.referencePoint.x(), 10) + " " +
+                             formatG(body.referencePoint.y(), 10) + " " + formatG(body.referencePoint.z(), 10) + ") of body " +
                              body.name + ", expected the same point (oFreq does not move databases)");
     checkRange(db.frequencies, control.frequencies, db.frequenciesAt, body.name, "frequency", "rad/s");
     // Directions: the database's own or, with `symmetry xz`, their mirrors in y = 0 (hydro/Symmetry.hpp).
     for (double beta : control.directions)
         if (!headingSource(db.directions, db.symmetry, beta))
-            throw InputError(db.directionsAt, "found the run's direction " + fmt(beta) +
+            throw InputError(db.directionsAt, "found the run's direction " + formatG(beta, 10) +
                                                   " degrees outside the hydrodynamic database of body " + body.name +
                                                   ", expected a direction in " +
                                                   headingCoverage(db.directions, db.symmetry));
@@ -87,7 +81,7 @@ void attachHydro(Body& body, const HydroDatabase& db, const dict::Entry& hydroEn
     for (double beta : control.directions)
         if (headingSource(db.directions, db.symmetry, beta)->mirrored)
             mirrored +=
-                (mirrored.empty() ? "" : ", ") + fmt(beta) + " from " + fmt(*mirroredHeading(db.directions, beta));
+                (mirrored.empty() ? "" : ", ") + formatG(beta, 10) + " from " + formatG(*mirroredHeading(db.directions, beta), 10);
     if (!mirrored.empty())
         notes.push_back("body " + body.name + ": directions by the symmetry xz of " + db.file +
                         " (mirrored in y = 0: sway, roll and yaw excitation reversed): " + mirrored + " degrees");
@@ -137,7 +131,7 @@ std::vector<double> databaseGrid(const std::vector<HydroDatabase>& hydro, const 
         for (std::size_t i = 0; i < g.size(); ++i)
             if (std::abs(h[i] - g[i]) > 1e-9 * std::max(1.0, std::abs(g[i])))
                 throw InputError(at, "found " + keyword + ", but value " + std::to_string(i + 1) + " of the " + what +
-                                         " is " + fmt(g[i]) + " " + unit + " in " + first.file + " and " + fmt(h[i]) +
+                                         " is " + formatG(g[i], 10) + " " + unit + " in " + first.file + " and " + formatG(h[i], 10) +
                                          " " + unit + " in " + hydro[k].file +
                                          "; expected all bodies' databases on one grid, or a list of " + what);
     }
@@ -169,181 +163,229 @@ dict::Dictionary parseOutputInput(const fs::path& caseDir, const Control& contro
     return dict::parseFile(caseDir, relativePath, name);
 }
 
-CaseModel readCase(const fs::path& caseDir) {
-    CaseModel m;
-    m.caseDir = caseDir;
-    {
-        const dict::Dictionary control = dict::parseFile(caseDir, "system/controlDict", "controlDict");
+namespace {
+
+// readCase's stages, in the order of the data flow: controlDict, bodies, their hydroData, the user forces
+// (seed section 2) and the hydrodynamic cross-body blocks (seed eq. 3.5). Each stage reads what the ones before
+// it filled in m.
+class CaseReader {
+public:
+    explicit CaseReader(const fs::path& caseDir) : caseDir_(caseDir) { m_.caseDir = caseDir; }
+
+    CaseModel read() {
+        readControlDict();
+        const dict::Dictionary bodies = dict::parseFile(caseDir_, "constant/bodies", "bodies");
+        readBodies(bodies);
+        // The databases before anything that depends on the run's grid: `frequencies database;` takes theirs.
+        readDatabases(bodies);
+        resolveDatabaseGrid(m_);
+        m_.notes.push_back("read system/controlDict: " + std::to_string(m_.control.frequencies.size()) +
+                           " frequencies, " + std::to_string(m_.control.directions.size()) + " directions");
+        for (std::size_t i = 0; i < m_.bodies.size(); ++i)
+            if (hydroAt_[i])
+                attachHydro(m_.bodies[i], m_.hydro[static_cast<std::size_t>(m_.bodies[i].hydro)], *hydroAt_[i],
+                            m_.control, m_.notes);
+        readForceDefinitionsOf(bodies);
+        forEachBody(bodies, [&](Body& body, const dict::Dictionary& bd) {
+            if (const dict::Entry* fe = bd.find("forces")) attachForces(body, *fe);
+            if (const dict::Entry* ce = bd.find("crossBodyForces")) attachCrossBodyForces(body, *ce);
+        });
+        for (std::size_t k = 0; k < defs_.size(); ++k)
+            if (!used_[k]) m_.warnings.push_back("constant/forces: the force " + defs_[k].name + " is used by no body");
+        linkHydroCrossBodies();
+        highestDerivativeOrder();
+        m_.notes.push_back("read constant/bodies: " + std::to_string(m_.bodies.size()) + " bodies, " +
+                           std::to_string(defs_.size()) + " user forces");
+        return std::move(m_);
+    }
+
+private:
+    void readControlDict() {
+        const dict::Dictionary control = dict::parseFile(caseDir_, "system/controlDict", "controlDict");
         Log log;
-        m.control = readControl(control, log);
-        m.notes = log.notes();
-        m.warnings = log.warnings();
+        m_.control = readControl(control, log);
+        m_.notes = log.notes();
+        m_.warnings = log.warnings();
     }
 
-    const dict::Dictionary bodies = dict::parseFile(caseDir, "constant/bodies", "bodies");
-    bodies.checkClass("dictionary");
-    for (const dict::Entry& e : bodies.entries()) {
-        if (e.keyword() == "FoamFile") continue;
-        if (!e.isDict())
-            throw InputError(e.location(), "found a value, expected the body " + e.keyword() + " as a sub-dictionary { mass ...; }");
-        checkPathName(e.keyword(), e.location(), "body");
-        m.bodies.push_back(readBodyProperties(e.dict(), e.keyword(), m.notes));
-        m.bodyIndex.emplace(m.bodies.back().name, m.bodies.size() - 1);
+    void readBodies(const dict::Dictionary& bodies) {
+        bodies.checkClass("dictionary");
+        for (const dict::Entry& e : bodies.entries()) {
+            if (e.keyword() == "FoamFile") continue;
+            if (!e.isDict())
+                throw InputError(e.location(), "found a value, expected the body " + e.keyword() + " as a sub-dictionary { mass ...; }");
+            checkPathName(e.keyword(), e.location(), "body");
+            m_.bodies.push_back(readBodyProperties(e.dict(), e.keyword(), m_.notes));
+            m_.bodyIndex.emplace(m_.bodies.back().name, m_.bodies.size() - 1);
+        }
+        if (m_.bodies.empty()) throw InputError(bodies.location(), "found no bodies, expected at least one body sub-dictionary");
+        hydroAt_.assign(m_.bodies.size(), nullptr);
     }
-    if (m.bodies.empty()) throw InputError(bodies.location(), "found no bodies, expected at least one body sub-dictionary");
 
-    // The databases before anything that depends on the run's grid: `frequencies database;` takes theirs.
-    std::vector<const dict::Entry*> hydroAt(m.bodies.size(), nullptr);
-    std::unordered_map<std::string, std::size_t> bodyOfDatabase;  // hydroBody -> body, each once (m.hydro grows)
-    std::size_t bi = 0;
-    for (const dict::Entry& e : bodies.entries()) {
-        if (e.keyword() == "FoamFile") continue;
-        Body& body = m.bodies[bi++];
-        const dict::Dictionary& bd = e.dict();
-        if (const dict::Entry* he = bd.find("hydroBody")) {
-            const std::string hname = dict::readWord(*he);
-            checkPathName(hname, he->location(), "hydroBody");
-            if (const auto it = bodyOfDatabase.find(hname); it != bodyOfDatabase.end())
-                throw InputError(he->location(), "found hydroBody " + hname + ", which body " +
-                                                     m.bodies[it->second].name +
-                                                     " uses already; expected one database per body");
-            const std::string rel = "constant/hydroData/" + hname;
-            if (missing(caseDir / rel))
-                throw InputError(he->location(), "found hydroBody " + hname +
-                                                     ", which matches no database (there is no file " + rel + "); " +
-                                                     databaseList(caseDir));
-            const dict::Dictionary hd = dict::parseFile(caseDir, rel, "hydroData/" + hname);
-            m.hydro.push_back(readHydroDatabase(hd, hname));
-            body.hydro = static_cast<int>(m.hydro.size() - 1);
-            bodyOfDatabase.emplace(m.hydro.back().name, bi - 1);
-            hydroAt[bi - 1] = he;
-            m.notes.push_back("read " + rel + ": " + std::to_string(m.hydro.back().dofs.size()) + " DOFs, " +
-                              std::to_string(m.hydro.back().frequencies.size()) + " frequencies, " +
-                              std::to_string(m.hydro.back().directions.size()) + " directions, symmetry " +
-                              std::string(symmetryName(m.hydro.back().symmetry)));
-            for (const std::string& line : m.hydro.back().metadata) m.notes.push_back("  " + hname + " metadata: " + line);
+    // Each body of constant/bodies (in the order readBodies read them) with its sub-dictionary.
+    template <class F>
+    void forEachBody(const dict::Dictionary& bodies, F&& f) {
+        std::size_t bi = 0;
+        for (const dict::Entry& e : bodies.entries()) {
+            if (e.keyword() == "FoamFile") continue;
+            f(m_.bodies[bi++], e.dict());
         }
     }
-    resolveDatabaseGrid(m);
-    m.notes.push_back("read system/controlDict: " + std::to_string(m.control.frequencies.size()) + " frequencies, " +
-                      std::to_string(m.control.directions.size()) + " directions");
-    for (std::size_t i = 0; i < m.bodies.size(); ++i)
-        if (hydroAt[i])
-            attachHydro(m.bodies[i], m.hydro[static_cast<std::size_t>(m.bodies[i].hydro)], *hydroAt[i], m.control,
-                        m.notes);
 
-    // User forces (seed section 2), resolved against each body that lists them.
-    std::unique_ptr<dict::Dictionary> forcesDict;
-    std::vector<ForceDefinition> defs;
-    bool anyForce = false;
-    for (const dict::Entry& e : bodies.entries())
-        if (e.isDict() && (e.dict().has("forces") || e.dict().has("crossBodyForces"))) anyForce = true;
-    std::error_code ec;
-    if (anyForce || fs::exists(caseDir / "constant/forces", ec)) {
-        forcesDict = std::make_unique<dict::Dictionary>(dict::parseFile(caseDir, "constant/forces", "forces"));
-        defs = readForceDefinitions(*forcesDict);
+    void readDatabases(const dict::Dictionary& bodies) {
+        forEachBody(bodies, [&](Body& body, const dict::Dictionary& bd) {
+            if (const dict::Entry* he = bd.find("hydroBody")) readDatabase(body, *he);
+        });
     }
-    std::vector<bool> used(defs.size(), false);
-    std::unordered_map<std::string_view, std::size_t> forceIndex;  // O(1) by name: cases with 1e5 forces
-    for (std::size_t i = 0; i < defs.size(); ++i) forceIndex.emplace(defs[i].name, i);
-    auto findForce = [&](const dict::Entry& at, const std::string& name) -> std::size_t {
-        const auto it = forceIndex.find(name);
-        if (it != forceIndex.end()) return it->second;
-        throw InputError(at.location(), "found the unknown force " + quoteInput(name) +
-                                            ", expected a force defined in constant/forces");
-    };
 
-    bi = 0;
-    for (const dict::Entry& e : bodies.entries()) {
-        if (e.keyword() == "FoamFile") continue;
-        Body& body = m.bodies[bi++];
-        const dict::Dictionary& bd = e.dict();
-        if (const dict::Entry* fe = bd.find("forces")) {
-            const std::vector<std::string> names = dict::readWordList(*fe);
-            std::unordered_set<std::string_view> listed;
-            for (std::size_t i = 0; i < names.size(); ++i) {
-                if (!listed.insert(names[i]).second)
-                    throw InputError(fe->location(),
-                                     "found the force " + quoteInput(names[i]) + " twice, expected each force once");
-                const std::size_t k = findForce(*fe, names[i]);
-                used[k] = true;
-                const ForceDefinition& f = defs[k];
-                if (f.type == ForceDefinition::Type::active) {
-                    body.activeForces.push_back(resolveActive(f, body, m.control.frequencies));
-                    body.activeForces.back().where = f.dict->location();
-                } else if (f.type == ForceDefinition::Type::reactive)
-                    body.reactiveForces.push_back({f.name, resolveReactive(f, body, body), f.dict->location()});
-                else
-                    throw InputError(fe->location(), "found the crossBody force " + f.name +
-                                                         " in forces, expected it in crossBodyForces { " + f.name +
-                                                         " linkedBody; }");
+    void readDatabase(Body& body, const dict::Entry& he) {
+        const std::size_t bi = static_cast<std::size_t>(&body - m_.bodies.data());
+        const std::string hname = dict::readWord(he);
+        checkPathName(hname, he.location(), "hydroBody");
+        if (const auto it = bodyOfDatabase_.find(hname); it != bodyOfDatabase_.end())
+            throw InputError(he.location(), "found hydroBody " + hname + ", which body " + m_.bodies[it->second].name +
+                                                " uses already; expected one database per body");
+        const std::string rel = "constant/hydroData/" + hname;
+        if (missing(caseDir_ / rel))
+            throw InputError(he.location(), "found hydroBody " + hname +
+                                                ", which matches no database (there is no file " + rel + "); " +
+                                                databaseList(caseDir_));
+        const dict::Dictionary hd = dict::parseFile(caseDir_, rel, "hydroData/" + hname);
+        m_.hydro.push_back(readHydroDatabase(hd, hname));
+        body.hydro = static_cast<int>(m_.hydro.size() - 1);
+        const HydroDatabase& db = m_.hydro.back();
+        bodyOfDatabase_.emplace(db.name, bi);
+        hydroAt_[bi] = &he;
+        m_.notes.push_back("read " + rel + ": " + std::to_string(db.dofs.size()) + " DOFs, " +
+                           std::to_string(db.frequencies.size()) + " frequencies, " +
+                           std::to_string(db.directions.size()) + " directions, symmetry " +
+                           std::string(symmetryName(db.symmetry)));
+        for (const std::string& line : db.metadata) m_.notes.push_back("  " + hname + " metadata: " + line);
+    }
+
+    // constant/forces, read when a body lists a force or the file exists (then its unused forces are warned of).
+    void readForceDefinitionsOf(const dict::Dictionary& bodies) {
+        bool anyForce = false;
+        for (const dict::Entry& e : bodies.entries())
+            if (e.isDict() && (e.dict().has("forces") || e.dict().has("crossBodyForces"))) anyForce = true;
+        std::error_code ec;
+        if (anyForce || fs::exists(caseDir_ / "constant/forces", ec)) {
+            forcesDict_ = std::make_unique<dict::Dictionary>(dict::parseFile(caseDir_, "constant/forces", "forces"));
+            defs_ = readForceDefinitions(*forcesDict_);
+        }
+        used_.assign(defs_.size(), false);
+        for (std::size_t i = 0; i < defs_.size(); ++i) forceIndex_.emplace(defs_[i].name, i);
+    }
+
+    // The definition a body's list names, marked used.
+    const ForceDefinition& useForce(const dict::Entry& at, const std::string& name) {
+        const auto it = forceIndex_.find(name);
+        if (it == forceIndex_.end())
+            throw InputError(at.location(), "found the unknown force " + quoteInput(name) +
+                                                ", expected a force defined in constant/forces");
+        used_[it->second] = true;
+        return defs_[it->second];
+    }
+
+    // `forces (a b);`: the body's active and reactive user forces (seed eqs. 2.1, 2.2).
+    void attachForces(Body& body, const dict::Entry& fe) {
+        const std::vector<std::string> names = dict::readWordList(fe);
+        std::unordered_set<std::string_view> listed;
+        for (std::size_t i = 0; i < names.size(); ++i) {
+            if (!listed.insert(names[i]).second)
+                throw InputError(fe.location(),
+                                 "found the force " + quoteInput(names[i]) + " twice, expected each force once");
+            const ForceDefinition& f = useForce(fe, names[i]);
+            if (f.type == ForceDefinition::Type::active) {
+                body.activeForces.push_back(resolveActive(f, body, m_.control.frequencies));
+                body.activeForces.back().where = f.dict->location();
+            } else if (f.type == ForceDefinition::Type::reactive)
+                body.reactiveForces.push_back({f.name, resolveReactive(f, body, body), f.dict->location()});
+            else
+                throw InputError(fe.location(), "found the crossBody force " + f.name +
+                                                    " in forces, expected it in crossBodyForces { " + f.name +
+                                                    " linkedBody; }");
+        }
+    }
+
+    // `crossBodyForces { force body; }`: forces on this body from another body's motion (seed section 2).
+    void attachCrossBodyForces(Body& body, const dict::Entry& ce) {
+        std::set<std::pair<const ForceDefinition*, std::size_t>> linked;  // (force, body) pairs seen, each once
+        for (const dict::Entry& link : ce.dict().entries()) {
+            const ForceDefinition& f = useForce(link, link.keyword());
+            if (f.type != ForceDefinition::Type::crossBody)
+                throw InputError(link.location(), "found the " + std::string(forceTypeName(f.type)) + " force " +
+                                                      f.name + " in crossBodyForces, expected a crossBody force");
+            // `force body;` or, to link one force definition to several bodies, `force (body1 body2);`
+            const std::vector<std::string> others = !link.tokens().empty() && link.tokens()[0].isPunct('(')
+                                                        ? dict::readWordList(link)
+                                                        : std::vector<std::string>{dict::readWord(link)};
+            for (const std::string& other : others) {
+                const std::size_t j = m_.findBody(other);
+                if (j == std::string::npos)
+                    throw InputError(link.location(), "found the unknown body " + quoteInput(other) +
+                                                          ", expected one of the bodies in constant/bodies " +
+                                                          m_.bodyList());
+                if (&m_.bodies[j] == &body)
+                    throw InputError(link.location(), "found body " + other + " linked to itself, expected another "
+                                                      "body (a force on the body's own motion is reactive)");
+                if (!linked.emplace(&f, j).second)
+                    throw InputError(link.location(), "found body " + other + " twice for the force " + f.name +
+                                                          ", expected each linked body once");
+                body.crossBodyForces.push_back({f.name, j, resolveReactive(f, body, m_.bodies[j]), f.dict->location()});
             }
         }
-        if (const dict::Entry* ce = bd.find("crossBodyForces")) {
-            std::set<std::pair<std::size_t, std::size_t>> linked;  // (force, body) pairs seen, each once
-            for (const dict::Entry& link : ce->dict().entries()) {
-                const std::size_t k = findForce(link, link.keyword());
-                used[k] = true;
-                const ForceDefinition& f = defs[k];
-                if (f.type != ForceDefinition::Type::crossBody)
-                    throw InputError(link.location(), "found the " + std::string(forceTypeName(f.type)) + " force " +
-                                                          f.name + " in crossBodyForces, expected a crossBody force");
-                // `force body;` or, to link one force definition to several bodies, `force (body1 body2);`
-                const std::vector<std::string> others = !link.tokens().empty() && link.tokens()[0].isPunct('(')
-                                                            ? dict::readWordList(link)
-                                                            : std::vector<std::string>{dict::readWord(link)};
-                for (const std::string& other : others) {
-                    const std::size_t j = m.findBody(other);
-                    if (j == std::string::npos)
-                        throw InputError(link.location(), "found the unknown body " + quoteInput(other) +
-                                                              ", expected one of the bodies in constant/bodies " +
-                                                              m.bodyList());
-                    if (&m.bodies[j] == &body)
-                        throw InputError(link.location(), "found body " + other + " linked to itself, expected another "
-                                                          "body (a force on the body's own motion is reactive)");
-                    if (!linked.emplace(k, j).second)
-                        throw InputError(link.location(), "found body " + other + " twice for the force " + f.name +
-                                                              ", expected each linked body once");
-                    body.crossBodyForces.push_back({f.name, j, resolveReactive(f, body, m.bodies[j]), f.dict->location()});
-                }
-            }
-        }
     }
-    for (std::size_t k = 0; k < defs.size(); ++k)
-        if (!used[k]) m.warnings.push_back("constant/forces: the force " + defs[k].name + " is used by no body");
 
     // Hydrodynamic cross-body blocks (seed eq. 3.5) between bodies that both have databases.
-    for (std::size_t i = 0; i < m.bodies.size(); ++i) {
-        if (m.bodies[i].hydro < 0) continue;
-        const HydroDatabase& db = m.hydro[static_cast<std::size_t>(m.bodies[i].hydro)];
-        std::vector<const HydroDatabase*> others(db.crossBody.size(), nullptr);  // for the symmetry check
-        for (std::size_t c = 0; c < db.crossBody.size(); ++c) {
-            const HydroCrossBlock& block = db.crossBody[c];
-            const auto other = bodyOfDatabase.find(block.otherName);
-            const std::size_t j = other == bodyOfDatabase.end() ? std::string::npos : other->second;
-            if (j == std::string::npos) {
-                m.warnings.push_back(db.file + ": crossBody " + block.otherName +
-                                     " couples to a database that no body of the case uses; left out");
-                continue;
+    void linkHydroCrossBodies() {
+        for (std::size_t i = 0; i < m_.bodies.size(); ++i) {
+            if (m_.bodies[i].hydro < 0) continue;
+            const HydroDatabase& db = m_.hydro[static_cast<std::size_t>(m_.bodies[i].hydro)];
+            std::vector<const HydroDatabase*> others(db.crossBody.size(), nullptr);  // for the symmetry check
+            for (std::size_t c = 0; c < db.crossBody.size(); ++c) {
+                const HydroCrossBlock& block = db.crossBody[c];
+                const auto other = bodyOfDatabase_.find(block.otherName);
+                if (other == bodyOfDatabase_.end()) {
+                    m_.warnings.push_back(db.file + ": crossBody " + block.otherName +
+                                          " couples to a database that no body of the case uses; left out");
+                    continue;
+                }
+                const std::size_t j = other->second;
+                if (j == i)
+                    throw InputError(block.where, "found a crossBody block towards the database itself, expected another body's database");
+                checkCrossBlockShapes(db, m_.hydro[static_cast<std::size_t>(m_.bodies[j].hydro)], block);
+                m_.hydroLinks.push_back({i, j, c});
+                others[c] = &m_.hydro[static_cast<std::size_t>(m_.bodies[j].hydro)];
             }
-            if (j == i)
-                throw InputError(block.where, "found a crossBody block towards the database itself, expected another body's database");
-            checkCrossBlockShapes(db, m.hydro[static_cast<std::size_t>(m.bodies[j].hydro)], block);
-            m.hydroLinks.push_back({i, j, c});
-            others[c] = &m.hydro[static_cast<std::size_t>(m.bodies[j].hydro)];
+            if (const std::optional<std::string> w = symmetryWarning(db, others)) m_.warnings.push_back(*w);
         }
-        if (const std::optional<std::string> w = symmetryWarning(db, others)) m.warnings.push_back(*w);
     }
 
-    for (const Body& b : m.bodies) {
-        for (const ReactiveUserForce& f : b.reactiveForces)
-            for (const OrderMatrix& o : f.orders) m.maxOrder = std::max(m.maxOrder, o.order);
-        for (const CrossBodyUserForce& f : b.crossBodyForces)
-            for (const OrderMatrix& o : f.orders) m.maxOrder = std::max(m.maxOrder, o.order);
+    // The highest derivative order v of any user force's K_v (seed section 2), for the assembly's powers.
+    void highestDerivativeOrder() {
+        const auto highest = [&](const auto& forces) {
+            for (const auto& f : forces)
+                for (const OrderMatrix& o : f.orders) m_.maxOrder = std::max(m_.maxOrder, o.order);
+        };
+        for (const Body& b : m_.bodies) {
+            highest(b.reactiveForces);
+            highest(b.crossBodyForces);
+        }
     }
-    m.notes.push_back("read constant/bodies: " + std::to_string(m.bodies.size()) + " bodies, " +
-                      std::to_string(defs.size()) + " user forces");
-    return m;
-}
+
+    const fs::path& caseDir_;
+    CaseModel m_;
+    std::vector<const dict::Entry*> hydroAt_;                       // each body's hydroBody entry, or null
+    std::unordered_map<std::string, std::size_t> bodyOfDatabase_;  // hydroBody -> body, each once
+    std::unique_ptr<dict::Dictionary> forcesDict_;                 // kept: the definitions point into it
+    std::vector<ForceDefinition> defs_;
+    std::vector<bool> used_;
+    std::unordered_map<std::string_view, std::size_t> forceIndex_;  // O(1) by name: cases with 1e5 forces
+};
+
+}  // namespace
+
+CaseModel readCase(const fs::path& caseDir) { return CaseReader(caseDir).read(); }
 
 }  // namespace ofreq

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/NumberFormat.hpp"
 #include "dictionary/ValueReader.hpp"
 #include "hydro/Interpolation.hpp"
 
@@ -121,10 +122,10 @@ ActiveUserForce resolveActive(const ForceDefinition& f, const Body& body, const 
         if (a.frequencies.empty()) throw InputError(fe->location(), "found an empty table, expected at least one frequency");
         for (double w : runFrequencies)
             if (!bracket(a.frequencies, w)) {
-                char buf[160];
-                std::snprintf(buf, sizeof buf, "the run's frequency %.10g rad/s is outside this table [%.10g, %.10g]",
-                              w, a.frequencies.front(), a.frequencies.back());
-                throw InputError(fe->location(), std::string("found ") + buf + " (force " + f.name + " on body " +
+                throw InputError(fe->location(), "found the run's frequency " + formatG(w, 10) +
+                                                     " rad/s is outside this table [" +
+                                                     formatG(a.frequencies.front(), 10) + ", " +
+                                                     formatG(a.frequencies.back(), 10) + "] (force " + f.name + " on body " +
                                                      body.name + "), expected a table that covers every frequency "
                                                      "(tabulated forces are not extrapolated)");
             }

@@ -4,19 +4,14 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <numeric>
+
+#include "core/NumberFormat.hpp"
 
 namespace ofreq {
 
 namespace {
-
-std::string number(double x) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.6g", x);
-    return buf;
-}
 
 // The eigenproblem K0 v = lambda (M + A(omega)) v at one omega, solved as the standard eigenproblem of
 // (M + A)^{-1} K0 (right eigenvectors of the pencil; neither matrix need be symmetric), eigenvalues ordered by
@@ -108,126 +103,180 @@ double brent(G g, double a, double b, double ga, double gb, double tol, int& eva
     return b;
 }
 
+// M + A(omega) singular at `omega`: no natural frequencies at all. Thrown from the stage that meets it, caught once.
+struct SingularMass {
+    double omega;
+};
+
+// The roots omega_j of g_j(omega) = omega^2 - Re lambda_j(omega), one search per branch of K0 v = lambda M v.
+class NaturalFrequencySearch {
+public:
+    NaturalFrequencySearch(const GlobalAssembler& assembler, NaturalFrequencies& result)
+        : problem_(assembler), labels_(assembler.layout().labels), grid_(assembler.radiationGrid()),
+          result_(result) {}
+
+    void run() {
+        // Without databases M and K0 do not depend on omega: one evaluation gives every root.
+        const double first = constant() ? 1.0 : grid_.front();
+        evaluate(first, false);
+        classifyBranches();
+        sampleBranches();
+        for (std::size_t j : branches_) {
+            if (constant())
+                constantRoot(j);
+            else
+                gridRoots(j);
+        }
+    }
+
+private:
+    bool constant() const { return grid_.empty(); }
+
+    void evaluate(double omega, bool vectors) {
+        if (!problem_.evaluate(omega, vectors)) throw SingularMass{omega};
+    }
+
+    // Branches without restoring (free modes) or with negative restoring are classified once: their count is
+    // the nullity (negative inertia) of K0 and does not depend on omega.
+    void classifyBranches() {
+        const auto n = static_cast<std::size_t>(problem_.size());
+        double scale = 0;
+        for (std::size_t j = 0; j < n; ++j) scale = std::max(scale, std::abs(problem_.lambda(j)));
+        scale = std::max(scale, 1e-300);
+        int unstable = 0;
+        for (std::size_t j = 0; j < n; ++j) {
+            const double re = problem_.lambda(j).real();
+            if (std::abs(re) <= 1e-9 * scale)
+                ++result_.freeModes;
+            else if (re < 0)
+                ++unstable;
+            else
+                branches_.push_back(j);
+        }
+        if (unstable)
+            result_.notes.push_back("natural frequencies: " + std::to_string(unstable) +
+                                    " eigenvalue(s) of K0 v = lambda M v are negative (negative restoring: the system "
+                                    "is statically unstable in those modes), no natural frequency");
+    }
+
+    // Values of g_j(omega) = omega^2 - Re lambda_j(omega) on the grid, all branches at once.
+    void sampleBranches() {
+        g_.assign(static_cast<std::size_t>(problem_.size()), std::vector<double>(grid_.size()));
+        for (std::size_t k = 0; k < grid_.size(); ++k) {
+            evaluate(grid_[k], false);
+            for (std::size_t j : branches_) g_[j][k] = grid_[k] * grid_[k] - problem_.lambda(j).real();
+        }
+    }
+
+    // The mode of branch j at omega, from the eigenvectors there.
+    NaturalMode modeAt(std::size_t j, double omega) {
+        evaluate(omega, true);
+        return evaluatedMode(j, omega);
+    }
+
+    // The mode of branch j from the eigenproblem last evaluated (with vectors), at omega.
+    NaturalMode evaluatedMode(std::size_t j, double omega) const {
+        NaturalMode mode;
+        const Complex lambda = problem_.lambda(j);
+        const VectorX v = problem_.shape(j);
+        const VectorX kv = problem_.stiffness() * v;
+        const double mm = v.dot(problem_.mass() * v), kk = v.dot(kv);
+        mode.shape = v;
+        mode.dampingRatio = mm > 0 && omega > 0 ? v.dot(problem_.damping() * v) / (2 * omega * mm) : 0.0;
+        Eigen::Index at = 0;
+        const VectorX share = v.cwiseProduct(kv) / kk;
+        share.maxCoeff(&at);
+        mode.dominantDof = labels_[static_cast<std::size_t>(at)];
+        mode.energyShare = share(at);
+        if (std::abs(lambda.imag()) > 1e-6 * std::abs(lambda))
+            mode.note = "complex eigenvalue " + formatG(lambda.real(), 6) + (lambda.imag() < 0 ? " - " : " + ") +
+                        formatG(std::abs(lambda.imag()), 6) + "i (unsymmetric K0 or M): root of its real part";
+        return mode;
+    }
+
+    void constantRoot(std::size_t j) {
+        const double omega = std::sqrt(problem_.lambda(j).real());
+        NaturalMode mode = modeAt(j, omega);
+        mode.frequency = omega;
+        mode.iterations = 1;
+        mode.converged = true;
+        result_.modes.push_back(std::move(mode));
+    }
+
+    // A root outside the grid: estimated with A and B at the grid's end k, and said so.
+    void outside(std::size_t j, std::size_t k, const std::string& note) {
+        if (!problem_.evaluate(grid_[k], true)) return;  // no estimate, but the roots inside the grid stand
+        NaturalMode mode = evaluatedMode(j, grid_[k]);
+        mode.frequency = std::sqrt(std::max(0.0, problem_.lambda(j).real()));
+        mode.note = note + (mode.note.empty() ? "" : "; " + mode.note);
+        result_.modes.push_back(std::move(mode));
+    }
+
+    // A sign change of g_j between grid[k] and grid[k + 1]: the root by Brent's method.
+    void bracketedRoot(std::size_t j, std::size_t k) {
+        const double ga = g_[j][k], gb = g_[j][k + 1];
+        int iterations = 0;
+        double omega = ga == 0 ? grid_[k] : gb == 0 ? grid_[k + 1] : 0;
+        if (ga != 0 && gb != 0) {
+            bool failed = false;
+            const auto gOf = [&](double w) {
+                if (problem_.evaluate(w, false)) return w * w - problem_.lambda(j).real();
+                failed = true;
+                return 0.0;  // ends the search; reported below
+            };
+            omega = brent(gOf, grid_[k], grid_[k + 1], ga, gb, 1e-13 * grid_[k + 1], iterations);
+            if (failed) throw SingularMass{omega};
+        }
+        NaturalMode mode = modeAt(j, omega);
+        mode.iterations = iterations;
+        mode.frequency = omega;
+        mode.converged = true;
+        result_.modes.push_back(std::move(mode));
+    }
+
+    void gridRoots(std::size_t j) {
+        const std::vector<double>& gj = g_[j];
+        // A grid that starts at 0 (every database has A(0)) has g_j(0) = -lambda_j(0) < 0: nothing lies below.
+        if (gj.front() > 0)
+            outside(j, 0,
+                    "below the database's lowest frequency " + formatG(grid_.front(), 6) +
+                        " rad/s; A(0) not available: frequency, shape and damping ratio estimated with the added "
+                        "mass and damping at " +
+                        formatG(grid_.front(), 6) + " rad/s");
+        for (std::size_t k = 0; k + 1 < grid_.size(); ++k) {
+            const double ga = gj[k], gb = gj[k + 1];
+            const bool root = (ga <= 0 && gb > 0) || (ga >= 0 && gb < 0) || (k + 2 == grid_.size() && gb == 0);
+            if (root) bracketedRoot(j, k);
+        }
+        if (gj.back() < 0)
+            outside(j, grid_.size() - 1,
+                    "above the database's highest frequency " + formatG(grid_.back(), 6) +
+                        " rad/s: frequency, shape and damping ratio estimated with the added mass "
+                        "and damping at " +
+                        formatG(grid_.back(), 6) + " rad/s");
+    }
+
+    ModalProblem problem_;
+    const std::vector<std::string>& labels_;
+    const std::vector<double> grid_;
+    NaturalFrequencies& result_;
+    std::vector<std::size_t> branches_;
+    std::vector<std::vector<double>> g_;
+};
+
 }  // namespace
 
 NaturalFrequencies naturalFrequencies(const GlobalAssembler& assembler) {
     NaturalFrequencies result;
     if (assembler.maxOrder() > 2)
         result.notes.push_back("natural frequencies: orders above 2 are left out of K0 - omega^2 M");
-    const std::vector<std::string>& labels = assembler.layout().labels;
-    // Without databases M and K0 do not depend on omega: one evaluation gives every root.
-    const std::vector<double> grid = assembler.radiationGrid();
-    const bool constant = grid.empty();
-    ModalProblem problem(assembler);
-    const auto singular = [&](double omega) {
-        result.notes.push_back("natural frequencies: M + A(omega) is singular at omega = " + number(omega) +
+    try {
+        NaturalFrequencySearch(assembler, result).run();
+    } catch (const SingularMass& s) {
+        result.notes.push_back("natural frequencies: M + A(omega) is singular at omega = " + formatG(s.omega, 6) +
                                " rad/s (a DOF without mass?): no modes");
         result.modes.clear();
         return result;
-    };
-    const double first = constant ? 1.0 : grid.front();
-    if (!problem.evaluate(first, false)) return singular(first);
-
-    // Branches without restoring (free modes) or with negative restoring are classified once: their count is
-    // the nullity (negative inertia) of K0 and does not depend on omega.
-    const auto n = static_cast<std::size_t>(problem.size());
-    double scale = 0;
-    for (std::size_t j = 0; j < n; ++j) scale = std::max(scale, std::abs(problem.lambda(j)));
-    scale = std::max(scale, 1e-300);
-    std::vector<std::size_t> branches;
-    int unstable = 0;
-    for (std::size_t j = 0; j < n; ++j) {
-        const double re = problem.lambda(j).real();
-        if (std::abs(re) <= 1e-9 * scale)
-            ++result.freeModes;
-        else if (re < 0)
-            ++unstable;
-        else
-            branches.push_back(j);
-    }
-    if (unstable)
-        result.notes.push_back("natural frequencies: " + std::to_string(unstable) +
-                               " eigenvalue(s) of K0 v = lambda M v are negative (negative restoring: the system is "
-                               "statically unstable in those modes), no natural frequency");
-
-    // Values of g_j(omega) = omega^2 - Re lambda_j(omega) on the grid, all branches at once.
-    std::vector<std::vector<double>> g(n, std::vector<double>(grid.size()));
-    for (std::size_t k = 0; k < grid.size(); ++k) {
-        if (!problem.evaluate(grid[k], false)) return singular(grid[k]);
-        for (std::size_t j : branches) g[j][k] = grid[k] * grid[k] - problem.lambda(j).real();
-    }
-
-    // The mode of branch j at omega, from the eigenvectors there.
-    const auto modeAt = [&](std::size_t j, double omega, NaturalMode& mode) {
-        if (!problem.evaluate(omega, true)) return false;
-        const Complex lambda = problem.lambda(j);
-        const VectorX v = problem.shape(j);
-        const VectorX kv = problem.stiffness() * v;
-        const double mm = v.dot(problem.mass() * v), kk = v.dot(kv);
-        mode.shape = v;
-        mode.dampingRatio = mm > 0 && omega > 0 ? v.dot(problem.damping() * v) / (2 * omega * mm) : 0.0;
-        Eigen::Index at = 0;
-        const VectorX share = v.cwiseProduct(kv) / kk;
-        share.maxCoeff(&at);
-        mode.dominantDof = labels[static_cast<std::size_t>(at)];
-        mode.energyShare = share(at);
-        if (std::abs(lambda.imag()) > 1e-6 * std::abs(lambda))
-            mode.note = "complex eigenvalue " + number(lambda.real()) + (lambda.imag() < 0 ? " - " : " + ") +
-                        number(std::abs(lambda.imag())) + "i (unsymmetric K0 or M): root of its real part";
-        return true;
-    };
-
-    for (std::size_t j : branches) {
-        if (constant) {
-            NaturalMode mode;
-            const double omega = std::sqrt(problem.lambda(j).real());
-            if (!modeAt(j, omega, mode)) return singular(omega);
-            mode.frequency = omega;
-            mode.iterations = 1;
-            mode.converged = true;
-            result.modes.push_back(std::move(mode));
-            continue;
-        }
-        const std::vector<double>& gj = g[j];
-        const auto outside = [&](std::size_t k, const std::string& note) {
-            NaturalMode mode;
-            if (!modeAt(j, grid[k], mode)) return;
-            mode.frequency = std::sqrt(std::max(0.0, problem.lambda(j).real()));
-            mode.note = note + (mode.note.empty() ? "" : "; " + mode.note);
-            result.modes.push_back(std::move(mode));
-        };
-        // A grid that starts at 0 (every database has A(0)) has g_j(0) = -lambda_j(0) < 0: nothing lies below.
-        if (gj.front() > 0)
-            outside(0, "below the database's lowest frequency " + number(grid.front()) +
-                           " rad/s; A(0) not available: frequency, shape and damping ratio estimated with the added "
-                           "mass and damping at " +
-                           number(grid.front()) + " rad/s");
-        for (std::size_t k = 0; k + 1 < grid.size(); ++k) {
-            const double ga = gj[k], gb = gj[k + 1];
-            const bool root = (ga <= 0 && gb > 0) || (ga >= 0 && gb < 0) || (k + 2 == grid.size() && gb == 0);
-            if (!root) continue;
-            NaturalMode mode;
-            double omega = ga == 0 ? grid[k] : gb == 0 ? grid[k + 1] : 0;
-            if (ga != 0 && gb != 0) {
-                bool failed = false;
-                const auto gOf = [&](double w) {
-                    if (problem.evaluate(w, false)) return w * w - problem.lambda(j).real();
-                    failed = true;
-                    return 0.0;  // ends the search; reported below
-                };
-                omega = brent(gOf, grid[k], grid[k + 1], ga, gb, 1e-13 * grid[k + 1], mode.iterations);
-                if (failed) return singular(omega);
-            }
-            if (!modeAt(j, omega, mode)) return singular(omega);
-            mode.frequency = omega;
-            mode.converged = true;
-            result.modes.push_back(std::move(mode));
-        }
-        if (gj.back() < 0)
-            outside(grid.size() - 1, "above the database's highest frequency " + number(grid.back()) +
-                                         " rad/s: frequency, shape and damping ratio estimated with the added mass "
-                                         "and damping at " +
-                                         number(grid.back()) + " rad/s");
     }
     std::stable_sort(result.modes.begin(), result.modes.end(),
                      [](const NaturalMode& a, const NaturalMode& b) { return a.frequency < b.frequency; });

@@ -2,26 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numeric>
 
 #include "core/Errors.hpp"
+#include "core/NumberFormat.hpp"
 
 namespace ofreq {
 
 namespace {
 
-std::string frequencyText(double omega) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.10g rad/s", omega);
-    return buf;
-}
-
-std::string number(const char* format, double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, format, v);
-    return buf;
-}
+std::string frequencyText(double omega) { return formatG(omega, 10) + " rad/s"; }
 
 // z / |z|, and 1 for z = 0: the complex sign vector of Higham's estimator.
 VectorXc signs(const VectorXc& y) {
@@ -110,80 +100,147 @@ Solution solveEquationOfMotion(const MatrixXc& reactive, const MatrixXc& active,
     return solveEquationOfMotion(reactive, MatrixX(reactive.cwiseAbs()), active, labels, omega, limits);
 }
 
-Solution solveEquationOfMotion(const MatrixXc& reactive, const MatrixX& termMagnitude, const MatrixXc& active,
-                               const std::vector<std::string>& labels, double omega, const SolverLimits& limits) {
+namespace {
+
+void checkShapesAndFinite(const MatrixXc& reactive, const MatrixX& termMagnitude, const MatrixXc& active,
+                          const std::vector<std::string>& labels, double omega) {
     const Eigen::Index n = reactive.rows();
     if (reactive.cols() != n || active.rows() != n || static_cast<Eigen::Index>(labels.size()) != n ||
         termMagnitude.rows() != n || termMagnitude.cols() != n)
         throw std::invalid_argument("solveEquationOfMotion: expected n x n matrices, n x m forces and n labels");
     if (!reactive.allFinite() || !active.allFinite() || !termMagnitude.allFinite())
         throw SolveError("the equation of motion at " + frequencyText(omega) + " has non-finite coefficients");
+}
 
-    // Equilibrate: rows first, then columns of the row-scaled matrix. The size of an entry is |re| + |im|
-    // (within a factor sqrt 2 of its modulus, which is all a scaling needs, and without a hypot per entry).
+// The row and column scales Dr, Dc of S = Dr A Dc (docs/mathematics.md section 7).
+struct Equilibration {
+    VectorX rowScale, colScale;
+};
+
+// The DOFs whose rows or columns vanish, by cause: the message of a structurally singular system names them.
+struct EmptyLines {
+    std::string zeroRows, zeroCols, cancelled;
+    bool any() const { return !zeroRows.empty() || !zeroCols.empty() || !cancelled.empty(); }
+};
+
+SolveError structurallySingular(const EmptyLines& empty, double omega) {
+    std::string msg = "the equation of motion at " + frequencyText(omega) + " is singular:";
+    if (!empty.cancelled.empty())
+        msg += " the terms of the equations of" + empty.cancelled + " cancel exactly (an undamped resonance?);";
+    if (!empty.zeroRows.empty()) msg += " no force acts in the equations of" + empty.zeroRows + ";";
+    if (!empty.zeroCols.empty()) msg += " no equation depends on the motions" + empty.zeroCols + ";";
+    msg += empty.cancelled.empty() ? " give these DOFs mass, stiffness or damping, or leave them out of the body's dofs"
+                                   : " give these DOFs damping, or leave this frequency out";
+    return SolveError(msg);
+}
+
+// Equilibrate: rows first, then columns of the row-scaled matrix. The size of an entry is |re| + |im|
+// (within a factor sqrt 2 of its modulus, which is all a scaling needs, and without a hypot per entry).
+Equilibration equilibrate(const MatrixXc& reactive, const MatrixX& termMagnitude,
+                          const std::vector<std::string>& labels, double omega) {
+    const Eigen::Index n = reactive.rows();
     const auto size = [](const Complex& z) { return std::abs(z.real()) + std::abs(z.imag()); };
     VectorX rowScale(n), colScale(n);
-    std::string zeroRows, zeroCols, cancelled;
+    EmptyLines empty;
     for (Eigen::Index i = 0; i < n; ++i) {
         const double m = reactive.row(i).unaryExpr(size).maxCoeff();
         rowScale(i) = m > 0 ? 1.0 / m : 1.0;
         if (m > 0) continue;
         // A row of terms that sum to exactly zero is an exact cancellation, not a missing force.
-        (termMagnitude.row(i).maxCoeff() > 0 ? cancelled : zeroRows) += " " + labels[static_cast<std::size_t>(i)];
+        (termMagnitude.row(i).maxCoeff() > 0 ? empty.cancelled : empty.zeroRows) += " " + labels[static_cast<std::size_t>(i)];
     }
     for (Eigen::Index j = 0; j < n; ++j) {
         const double m = (rowScale.asDiagonal() * reactive.col(j)).unaryExpr(size).maxCoeff();
         colScale(j) = m > 0 ? 1.0 / m : 1.0;
-        if (!(m > 0) && termMagnitude.col(j).maxCoeff() == 0) zeroCols += " " + labels[static_cast<std::size_t>(j)];
+        if (!(m > 0) && termMagnitude.col(j).maxCoeff() == 0)
+            empty.zeroCols += " " + labels[static_cast<std::size_t>(j)];
     }
-    if (!zeroRows.empty() || !zeroCols.empty() || !cancelled.empty()) {
-        std::string msg = "the equation of motion at " + frequencyText(omega) + " is singular:";
-        if (!cancelled.empty())
-            msg += " the terms of the equations of" + cancelled + " cancel exactly (an undamped resonance?);";
-        if (!zeroRows.empty()) msg += " no force acts in the equations of" + zeroRows + ";";
-        if (!zeroCols.empty()) msg += " no equation depends on the motions" + zeroCols + ";";
-        msg += cancelled.empty() ? " give these DOFs mass, stiffness or damping, or leave them out of the body's dofs"
-                                 : " give these DOFs damping, or leave this frequency out";
-        throw SolveError(msg);
-    }
-    const MatrixXc scaled = rowScale.asDiagonal() * reactive * colScale.asDiagonal();
-    const Eigen::PartialPivLU<MatrixXc> lu(scaled);
-    Solution s;
+    if (empty.any()) throw structurallySingular(empty, omega);
+    return {rowScale, colScale};
+}
+
+// The reciprocal condition number of the scaled matrix against the error limit.
+void checkReciprocalCondition(Solution& s, const Eigen::PartialPivLU<MatrixXc>& lu, const SolverLimits& limits,
+                              double omega) {
     s.rcond = lu.rcond();
     if (!std::isfinite(s.rcond)) s.rcond = 0;  // a zero pivot makes Eigen's estimate 0/0
     if (!(s.rcond >= limits.singular))
         throw SolveError("the equation of motion at " + frequencyText(omega) +
                          " is singular: reciprocal condition number " +
-                         (s.rcond > 0 ? number("%.3g", s.rcond) : std::string("0 (a zero pivot)")) +
-                         " (after scaling) is below " + number("%.3g", limits.singular) +
+                         (s.rcond > 0 ? formatG(s.rcond, 3) : std::string("0 (a zero pivot)")) +
+                         " (after scaling) is below " + formatG(limits.singular, 3) +
                          "; check for a free DOF with no mass or stiffness, or two bodies locked together");
-    s.x = colScale.asDiagonal() * lu.solve(rowScale.asDiagonal() * active);
-    if (!s.x.allFinite())
-        throw SolveError("the equation of motion at " + frequencyText(omega) +
-                         " has a solution that is not finite (the motions overflow)");
+}
+
+// Largest normwise backward error over the directions, |A x - b| / (|A| |x| + |b|) in the infinity norm.
+double backwardError(const MatrixXc& reactive, const MatrixXc& active, const MatrixXc& x) {
+    double worst = 0;
     const double normA = reactive.cwiseAbs().rowwise().sum().maxCoeff();
     for (Eigen::Index j = 0; j < active.cols(); ++j) {
-        const double r = (reactive * s.x.col(j) - active.col(j)).cwiseAbs().maxCoeff();
-        const double d = normA * s.x.col(j).cwiseAbs().maxCoeff() + active.col(j).cwiseAbs().maxCoeff();
-        if (d > 0) s.backwardError = std::max(s.backwardError, r / d);
+        const double r = (reactive * x.col(j) - active.col(j)).cwiseAbs().maxCoeff();
+        const double d = normA * x.col(j).cwiseAbs().maxCoeff() + active.col(j).cwiseAbs().maxCoeff();
+        if (d > 0) worst = std::max(worst, r / d);
     }
-    // Componentwise condition with respect to the terms (docs/mathematics.md section 7): one estimate for all the
-    // directions, || |A^-1| E xbar ||_inf / ||xbar||_inf with xbar_i = max over the directions of |x_i|, which
-    // bounds every direction's |A^-1| E |x| (and is the per-solution measure when there is one direction).
+    return worst;
+}
+
+// Componentwise condition with respect to the terms (docs/mathematics.md section 7): one estimate for all the
+// directions, || |A^-1| E xbar ||_inf / ||xbar||_inf with xbar_i = max over the directions of |x_i|, which
+// bounds every direction's |A^-1| E |x| (and is the per-solution measure when there is one direction).
+void componentwiseCondition(Solution& s, const Eigen::PartialPivLU<MatrixXc>& lu, const Equilibration& eq,
+                            const MatrixX& termMagnitude, const std::vector<std::string>& labels,
+                            const SolverLimits& limits, double omega) {
     const VectorX xbar = s.x.cwiseAbs().rowwise().maxCoeff();
     const double normX = xbar.maxCoeff();
     if (normX > 0) {
         Eigen::Index row = 0;
         VectorX rows;
-        s.condition = estimateAbsInverseTimes(lu, rowScale, colScale, termMagnitude * xbar, row, rows) / normX;
+        s.condition = estimateAbsInverseTimes(lu, eq.rowScale, eq.colScale, termMagnitude * xbar, row, rows) / normX;
         s.sensitiveDofs = dominantDofs(rows, labels);
     }
     if (!(s.condition <= limits.conditionError))
         throw SolveError("the equation of motion at " + frequencyText(omega) +
                          " is singular in effect: the motions' componentwise condition number " +
-                         number("%.3g", s.condition) + " (with respect to the coefficient terms) is above " +
-                         number("%.3g", limits.conditionError) + ", from the DOFs " + joined(s.sensitiveDofs) +
+                         formatG(s.condition, 3) + " (with respect to the coefficient terms) is above " +
+                         formatG(limits.conditionError, 3) + ", from the DOFs " + joined(s.sensitiveDofs) +
                          "; an undamped resonance? give these DOFs damping, or leave this frequency out");
+}
+
+}  // namespace
+
+std::vector<std::string> conditionWarnings(const Solution& s, double omega, const SolverLimits& limits) {
+    std::vector<std::string> out;
+    const std::string at = frequencyText(omega);
+    if (s.rcond < limits.warn)
+        out.push_back("warning: the equation of motion at omega = " + at + " is ill-conditioned (rcond " +
+                      formatE(s.rcond, 3) + " < " + formatShortest(limits.warn) +
+                      "): its motions may carry large round-off");
+    if (s.condition > limits.conditionWarn) {
+        std::string dofs;
+        for (const std::string& d : s.sensitiveDofs) dofs += " " + d;
+        out.push_back("warning: the motions at omega = " + at +
+                      " are sensitive to the coefficients (componentwise condition " + formatE(s.condition, 3) +
+                      " > " + formatShortest(limits.conditionWarn) + "), from the DOFs" + dofs +
+                      ": a resonance with little damping?");
+    }
+    return out;
+}
+
+// Seed eq. 7.3 solved as X = Dc S^-1 Dr F_Active with S = Dr F_React Dc, then checked (docs/mathematics.md 7).
+Solution solveEquationOfMotion(const MatrixXc& reactive, const MatrixX& termMagnitude, const MatrixXc& active,
+                               const std::vector<std::string>& labels, double omega, const SolverLimits& limits) {
+    checkShapesAndFinite(reactive, termMagnitude, active, labels, omega);
+    const Equilibration eq = equilibrate(reactive, termMagnitude, labels, omega);
+    const MatrixXc scaled = eq.rowScale.asDiagonal() * reactive * eq.colScale.asDiagonal();
+    const Eigen::PartialPivLU<MatrixXc> lu(scaled);
+    Solution s;
+    checkReciprocalCondition(s, lu, limits, omega);
+    s.x = eq.colScale.asDiagonal() * lu.solve(eq.rowScale.asDiagonal() * active);
+    if (!s.x.allFinite())
+        throw SolveError("the equation of motion at " + frequencyText(omega) +
+                         " has a solution that is not finite (the motions overflow)");
+    s.backwardError = backwardError(reactive, active, s.x);
+    componentwiseCondition(s, lu, eq, termMagnitude, labels, limits, omega);
     return s;
 }
 

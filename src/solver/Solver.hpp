@@ -46,6 +46,10 @@ Solution solveEquationOfMotion(const MatrixXc& reactive, const MatrixX& termMagn
 Solution solveEquationOfMotion(const MatrixXc& reactive, const MatrixXc& active, const std::vector<std::string>& labels,
                                double omega, const SolverLimits& limits = {});
 
+// The log's warnings for a solution at `omega` that is ill-conditioned (rcond below limits.warn) or sensitive to
+// its coefficients (condition above limits.conditionWarn), each quoting the limit it passed; none for a sound one.
+std::vector<std::string> conditionWarnings(const Solution& s, double omega, const SolverLimits& limits = {});
+
 // || |A^-1| g ||_inf for g >= 0, with A = diag(rowScale)^-1 S diag(colScale)^-1 and `lu` the factorisation of
 // S: Hager's estimator as refined by Higham (LAPACK xLACN2) on diag(g) A^-H, whose 1-norm it is; a handful of
 // solves, no inverse. `row` receives the component (row of |A^-1| g) at which the estimate is attained, and

@@ -1,8 +1,9 @@
 #include "waves/Spectrum.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
+
+#include "core/NumberFormat.hpp"
 
 namespace ofreq::waves {
 
@@ -12,11 +13,7 @@ double Spectrum::peakPeriod() const {
 
 namespace detail {
 
-std::string num(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.6g", v);
-    return buf;
-}
+std::string num(double v) { return formatG(v, 6); }
 
 void require(bool ok, const char* what) {
     if (!ok) throw std::invalid_argument(std::string("waves::Spectrum: ") + what);

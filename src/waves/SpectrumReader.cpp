@@ -2,17 +2,13 @@
 
 #include <cfloat>
 #include <cmath>
-#include <cstdio>
 
+#include "core/NumberFormat.hpp"
 #include "dictionary/ValueReader.hpp"
 
 namespace ofreq::waves::reading {
 
-std::string num(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.10g", v);
-    return buf;
-}
+std::string num(double v) { return formatG(v, 10); }
 
 const dict::Entry& required(const dict::Dictionary& d, const char* keyword, const std::string& hint) {
     if (const dict::Entry* e = d.find(keyword)) return *e;

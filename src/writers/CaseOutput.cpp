@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <fcntl.h>
 #include <set>
@@ -11,6 +10,9 @@
 #include <sys/stat.h>
 #include <sys/statvfs.h>
 #include <unistd.h>
+
+#include "core/FoamHeader.hpp"
+#include "core/NumberFormat.hpp"
 
 namespace ofreq {
 namespace fs = std::filesystem;
@@ -30,17 +32,6 @@ std::string head(const fs::path& p) {
     return s;
 }
 
-// Whether `text` begins with the FoamFile header oFreq writes, with one of `classes` and this location.
-bool oFreqHeader(const std::string& text, std::initializer_list<const char*> classes, const std::string& location) {
-    static const std::string start = "FoamFile\n{\n    version     2.0;\n    format      ascii;\n    class       ";
-    if (text.compare(0, start.size(), start) != 0) return false;
-    for (const char* c : classes) {
-        const std::string rest = std::string(c) + ";\n    location    \"" + location + "\";\n    object      ";
-        if (text.compare(start.size(), rest.size(), rest) == 0) return true;
-    }
-    return false;
-}
-
 // Whether every entry of the folder is a file oFreq wrote: a .dat table ("# oFreq ...") when `tables`, or a
 // dictionary with oFreq's header. An empty folder, a subfolder, a link or any other file means no.
 bool writtenByOFreq(const fs::path& folder, bool tables, std::initializer_list<const char*> classes,
@@ -50,7 +41,7 @@ bool writtenByOFreq(const fs::path& folder, bool tables, std::initializer_list<c
     for (const fs::directory_entry& e : fs::directory_iterator(folder, ec)) {
         const std::string text = head(e.path());
         const bool table = tables && text.compare(0, 8, "# oFreq ") == 0;
-        if (!table && !oFreqHeader(text, classes, location)) return false;
+        if (!table && !startsWithFoamFileHeader(text, classes, location)) return false;
         ++files;
     }
     return !ec && files > 0;
@@ -117,7 +108,7 @@ std::vector<std::string> staleOutputs(const fs::path& caseDir, const std::vector
     const std::string natural = "postProcessing/naturalFrequencies";
     std::error_code fec;
     if (!written.count(natural) && fs::symlink_status(caseDir / natural, fec).type() == fs::file_type::regular &&
-        oFreqHeader(head(caseDir / natural), {"naturalFrequencies"}, "postProcessing"))
+        startsWithFoamFileHeader(head(caseDir / natural), {"naturalFrequencies"}, "postProcessing"))
         stale.push_back(natural);
     return stale;
 }
@@ -171,11 +162,8 @@ OutputEstimate estimateOutput(const CaseModel& model, std::size_t points, std::u
 namespace {
 
 std::string sizeText(std::uintmax_t bytes) {
-    char buf[64];
     const double b = static_cast<double>(bytes);
-    if (b >= 1e9) std::snprintf(buf, sizeof buf, "%.3g GB", b / 1e9);
-    else std::snprintf(buf, sizeof buf, "%.3g MB", b / 1e6);
-    return buf;
+    return b >= 1e9 ? formatG(b / 1e9, 3) + " GB" : formatG(b / 1e6, 3) + " MB";
 }
 
 }  // namespace

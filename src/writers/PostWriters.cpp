@@ -3,15 +3,20 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/FoamHeader.hpp"
 #include "core/NumberFormat.hpp"
 
 namespace ofreq {
 
 namespace {
 
-std::string header(const char* cls, const std::string& location, const std::string& object) {
-    return "FoamFile\n{\n    version     2.0;\n    format      ascii;\n    class       " + std::string(cls) +
-           ";\n    location    \"" + location + "\";\n    object      " + object + ";\n}\n";
+// The start of every per-frequency output file: its FoamFile header, the comment lines that say what it holds,
+// and the frequency and directions it is at.
+std::string frequencyFileStart(const CaseModel& model, std::size_t f, const char* cls, const std::string& timeName,
+                               const std::string& object, const std::string& comment) {
+    std::string s = foamFileHeader(cls, timeName, object) + comment;
+    appendFrequencyAndDirections(s, model, model.control.frequencies[f]);
+    return s;
 }
 
 void dofsLine(std::string& s, const Body& body) {
@@ -42,12 +47,11 @@ std::string pointResponseFile(const CaseModel& model, const std::vector<BodyPoin
                               const std::vector<std::vector<MatrixXc>>& values, std::size_t f, Quantity q,
                               const std::string& timeName) {
     const int p = model.control.writePrecision;
-    std::string s = header("pointResponse", timeName, pointResponseFileName(q));
-    s += "// oFreq " + q.name() + " of points, x_p = xi + theta x (p - referencePoint), per unit wave amplitude,\n"
-         "// time dependence exp(+i omega t); translations of the point along global x y z: ";
-    s += q.translationUnits();
-    s += ".\n";
-    appendFrequencyAndDirections(s, model, model.control.frequencies[f]);
+    std::string s = frequencyFileStart(
+        model, f, "pointResponse", timeName, pointResponseFileName(q),
+        "// oFreq " + q.name() + " of points, x_p = xi + theta x (p - referencePoint), per unit wave amplitude,\n"
+        "// time dependence exp(+i omega t); translations of the point along global x y z: " +
+            q.translationUnits() + ".\n");
     for (std::size_t i = 0; i < points.size(); ++i) {
         const BodyPoint& bp = points[i];
         s += "\n" + bp.name + "\n{\n    body    " + model.bodies[bp.body].name + ";\n    position (";
@@ -84,12 +88,11 @@ std::string pointTable(const CaseModel& model, const BodyPoint& bp, const std::v
 std::string forcesFile(const CaseModel& model, const std::vector<BodyForces>& forces, std::size_t f,
                        const std::string& timeName) {
     const int p = model.control.writePrecision;
-    const double omega = model.control.frequencies[f];
-    std::string s = header("bodyForces", timeName, "forces");
-    s += "// oFreq forces on each body by category, per unit wave amplitude, time dependence exp(+i omega t):\n"
-         "// forces in N/m, moments in N m/m, about the body's referencePoint. Reactive terms exert\n"
-         "// -sum_v (i omega)^v K_v X, the inertial (d'Alembert) force is omega^2 M X; `sum` is zero to round-off.\n";
-    appendFrequencyAndDirections(s, model, omega);
+    std::string s = frequencyFileStart(
+        model, f, "bodyForces", timeName, "forces",
+        "// oFreq forces on each body by category, per unit wave amplitude, time dependence exp(+i omega t):\n"
+        "// forces in N/m, moments in N m/m, about the body's referencePoint. Reactive terms exert\n"
+        "// -sum_v (i omega)^v K_v X, the inertial (d'Alembert) force is omega^2 M X; `sum` is zero to round-off.\n");
     for (std::size_t b = 0; b < model.bodies.size(); ++b) {
         const BodyForces& bf = forces[b];
         s += "\n" + model.bodies[b].name + "\n{\n";
@@ -146,11 +149,11 @@ std::string powerFile(const CaseModel& model, const PowerSettings& power, const 
                       std::size_t f, const std::string& timeName) {
     const int p = model.control.writePrecision;
     const double omega = model.control.frequencies[f];
-    std::string s = header("absorbedPower", timeName, "power");
-    s += "// oFreq mean absorbed power of each absorber of constant/power, P = -1/2 Re sum conj(V) . F over its forces,\n"
-         "// in W per (m of wave amplitude)^2, one value per direction; captureWidth = P / J (m), J = rho g^2 / (4 omega)\n"
-         "// the deep-water energy flux of a unit-amplitude wave.\n";
-    appendFrequencyAndDirections(s, model, omega);
+    std::string s = frequencyFileStart(
+        model, f, "absorbedPower", timeName, "power",
+        "// oFreq mean absorbed power of each absorber of constant/power, P = -1/2 Re sum conj(V) . F over its forces,\n"
+        "// in W per (m of wave amplitude)^2, one value per direction; captureWidth = P / J (m), J = rho g^2 / (4 omega)\n"
+        "// the deep-water energy flux of a unit-amplitude wave.\n");
     for (std::size_t k = 0; k < power.absorbers.size(); ++k) {
         const VectorX& pw = absorbed[k];
         s += "\n" + power.absorbers[k].name + "\n{\n    power           (";
@@ -238,7 +241,7 @@ void statisticsEntries(std::string& s, const std::vector<ResponseStatistics>& st
 
 std::string statisticsFile(const CaseModel& model, const SeaStateRun& run, const SeaStateResults& r, std::size_t k) {
     const Quantity q = model.control.outputs[k];
-    std::string s = header("responseStatistics", "postProcessing/statistics/" + run.state.name, q.name());
+    std::string s = foamFileHeader("responseStatistics", "postProcessing/statistics/" + run.state.name, q.name());
     s += "// oFreq statistics of " + q.name() + " (" + q.meaning() + ") in the sea state: rms and amplitudes in\n"
          "// the response's own units (the RAO's " + q.units() + ", times metres of wave), m_n in their squares\n"
          "// times (rad/s)^n.\n";
@@ -255,7 +258,7 @@ std::string statisticsFile(const CaseModel& model, const SeaStateRun& run, const
 std::string pointStatisticsFile(const CaseModel& model, const SeaStateRun& run, const SeaStateResults& r,
                                 const std::vector<BodyPoint>& points, std::size_t k) {
     const Quantity q = model.control.outputs[k];
-    std::string s = header("responseStatistics", "postProcessing/statistics/" + run.state.name, pointResponseFileName(q));
+    std::string s = foamFileHeader("responseStatistics", "postProcessing/statistics/" + run.state.name, pointResponseFileName(q));
     s += "// oFreq statistics of the points' " + q.name() + " along global x y z\n";
     seaStateHeader(s, run);
     for (std::size_t i = 0; i < points.size(); ++i) {
@@ -322,7 +325,7 @@ std::string spectraTable(const CaseModel& model, const SeaStateRun& run, const S
 std::string seaStatePowerFile(const CaseModel& model, const SeaStateRun& run, const SeaStateResults& r,
                               const PowerSettings& power) {
     const int p = model.control.writePrecision;
-    std::string s = header("seaStatePower", "postProcessing/statistics/" + run.state.name, "power");
+    std::string s = foamFileHeader("seaStatePower", "postProcessing/statistics/" + run.state.name, "power");
     s += "// oFreq mean absorbed power in the sea state: P = int 2 S(omega) sum_k w_k P1(omega, beta_k) d omega, P1 the\n"
          "// power per unit amplitude squared; J = rho g^2 int S(omega) / (2 omega) d omega, the deep-water energy flux\n"
          "// per metre of crest; captureWidth = P / J. Trapezoidal rule over the case's frequencies.\n";
@@ -344,7 +347,7 @@ std::string seaStatePowerFile(const CaseModel& model, const SeaStateRun& run, co
 
 std::string naturalFrequenciesFile(const CaseModel& model, const RunResults& results, const NaturalFrequencies& nf) {
     const int p = model.control.writePrecision;
-    std::string s = header("naturalFrequencies", "postProcessing", "naturalFrequencies");
+    std::string s = foamFileHeader("naturalFrequencies", "postProcessing", "naturalFrequencies");
     s += "// Natural frequencies of the coupled undamped system, the roots of det(K0 - omega^2 (M + A(omega))) = 0\n"
          "// with the frequency-dependent added mass (docs/output.md); dampingRatio = v' B v / (2 omega v' (M + A) v)\n"
          "// with the damping at that frequency; dominantDof carries the largest share of the modal potential\n"

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/FoamHeader.hpp"
 #include "core/NumberFormat.hpp"
 
 namespace ofreq {
@@ -26,12 +27,8 @@ std::string responseFile(const CaseModel& model, const RunResults& results, std:
     const MatrixXc& x = results.motion[frequency];
     std::string s;
     s.reserve(512 + static_cast<std::size_t>(x.size()) * (2 * p + 12));
-    s += "FoamFile\n{\n    version     2.0;\n    format      ascii;\n    class       bodyResponse;\n"
-         "    location    \"";
-    s += timeName;
-    s += "\";\n    object      ";
-    s += q.name();
-    s += ";\n}\n// oFreq ";
+    appendFoamFileHeader(s, "bodyResponse", timeName, q.name());
+    s += "// oFreq ";
     s += q.name();
     s += " = ";
     s += q.meaning();

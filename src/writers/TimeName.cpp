@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <charconv>
-#include <cstdio>
 #include <map>
 
 #include "core/Errors.hpp"
+#include "core/NumberFormat.hpp"
 
 namespace ofreq {
 
@@ -23,10 +23,8 @@ std::vector<std::string> frequencyFolderNames(const std::vector<double>& frequen
     // name with their neighbour: one linear pass per precision. A map of a million names cost seconds.
     const bool increasing = std::is_sorted(frequencies.begin(), frequencies.end());
     const auto collision = [&](std::size_t i, double other) {
-        char buf[128];
-        std::snprintf(buf, sizeof buf, "found the frequencies %.17g and %.17g", other, frequencies[i]);
         throw InputError({"system/controlDict", 0, 0, "controlDict/frequencies"},
-                         std::string(buf) + ", which would both be written to the folder " + names[i] +
+                         "found the frequencies " + formatG(other, 17) + " and " + formatG(frequencies[i], 17) + ", which would both be written to the folder " + names[i] +
                              "; expected frequencies that differ in their first 12 significant digits");
     };
     for (int p = first; p <= last; ++p) {

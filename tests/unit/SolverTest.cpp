@@ -333,3 +333,29 @@ TEST(SolverBackwardError, IsTheProgramsOwnValueAboveZeroAndCloseToAnAccurateOne)
     EXPECT_GT(s.backwardError, accurate / 3) << accurate;
     EXPECT_LT(s.backwardError, accurate * 3) << accurate;
 }
+
+// The log's warnings quote the limits they were judged by (issue 8: no literal that can drift from SolverLimits).
+TEST(SolverWarnings, QuoteTheLimitsInUse) {
+    Solution s;
+    s.rcond = 2.5e-9;
+    s.condition = 3e9;
+    s.sensitiveDofs = {"float:heave", "float:pitch"};
+    const std::vector<std::string> byDefault = conditionWarnings(s, 0.5);
+    ASSERT_EQ(byDefault.size(), 2u);
+    EXPECT_EQ(byDefault[0], "warning: the equation of motion at omega = 0.5 rad/s is ill-conditioned (rcond 2.500e-09 "
+                            "< 1e-8): its motions may carry large round-off");
+    EXPECT_EQ(byDefault[1], "warning: the motions at omega = 0.5 rad/s are sensitive to the coefficients (componentwise "
+                            "condition 3.000e+09 > 1e8), from the DOFs float:heave float:pitch: a resonance with "
+                            "little damping?");
+    SolverLimits strict;
+    strict.warn = 1e-6;
+    strict.conditionWarn = 2.5e3;
+    const std::vector<std::string> w = conditionWarnings(s, 0.5, strict);
+    ASSERT_EQ(w.size(), 2u);
+    EXPECT_NE(w[0].find("(rcond 2.500e-09 < 1e-6)"), std::string::npos) << w[0];
+    EXPECT_NE(w[1].find("(componentwise condition 3.000e+09 > 2500)"), std::string::npos) << w[1];
+    SolverLimits lax;
+    lax.warn = 1e-12;
+    lax.conditionWarn = 1e12;
+    EXPECT_TRUE(conditionWarnings(s, 0.5, lax).empty());
+}

@@ -15,19 +15,7 @@ void logSolution(const CaseModel& model, double omega, const Solution& s, const 
         "omega = %-12.6g rad/s  solved %zu directions  rcond = %.3e  condition = %.3e  backward error = "
         "%.1e\n",
         omega, model.control.directions.size(), s.rcond, s.condition, s.backwardError);
-    if (s.rcond < limits.warn)
-        std::printf(
-            "warning: the equation of motion at omega = %.10g rad/s is ill-conditioned (rcond %.3e < 1e-8):"
-            " its motions may carry large round-off\n",
-            omega, s.rcond);
-    if (s.condition > limits.conditionWarn) {
-        std::string dofs;
-        for (const std::string& d : s.sensitiveDofs) dofs += " " + d;
-        std::printf(
-            "warning: the motions at omega = %.10g rad/s are sensitive to the coefficients (componentwise "
-            "condition %.3e > 1e8), from the DOFs%s: a resonance with little damping?\n",
-            omega, s.condition, dofs.c_str());
-    }
+    for (const std::string& w : conditionWarnings(s, omega, limits)) std::printf("%s\n", w.c_str());
 }
 
 }  // namespace

@@ -1,12 +1,12 @@
 // oFreqDiff: compares the response files of two cases' frequency folders numerically.
 // Exit status: 0 when all agree, 1 when they differ, 2 when an input cannot be read.
 #include <cmath>
-#include <cstdio>
 #include <iostream>
 #include <string>
 
 #include "apps/oFreqDiff/ResponseSet.hpp"
 #include "core/Errors.hpp"
+#include "core/NumberFormat.hpp"
 
 namespace {
 
@@ -29,92 +29,126 @@ struct Worst {
     std::complex<double> a, b;
 };
 
-std::string num(double x) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.12g", x);
-    return buf;
-}
+std::string num(double x) { return ofreq::formatG(x, 12); }  // oFreqDiff's reports: 12 significant digits
 
 std::string cnum(std::complex<double> z) { return "(" + num(z.real()) + " " + num(z.imag()) + ")"; }
 
-int compare(const ResponseSet& A, const ResponseSet& B, double rtol, double atol) {
-    std::vector<std::string> structural;
-    for (const auto& [folder, files] : A)
-        if (!B.count(folder)) structural.push_back("frequency folder " + folder + " is only in CASE_A");
-    for (const auto& [folder, files] : B)
-        if (!A.count(folder)) structural.push_back("frequency folder " + folder + " is only in CASE_B");
-    // scale per quantity/body/dof over both cases
-    std::map<std::string, double> scale;
-    for (const ResponseSet* S : {&A, &B})
-        for (const auto& [folder, files] : *S)
-            for (const auto& [q, f] : files)
-                for (const auto& [body, r] : f.bodies)
-                    for (const auto& row : r.value)
-                        for (std::size_t k = 0; k < row.size() && k < r.dofs.size(); ++k) {
-                            double& s = scale[q + "/" + body + "/" + r.dofs[k]];
-                            if (std::isfinite(std::abs(row[k]))) s = std::max(s, std::abs(row[k]));
-                        }
-    Worst worst;
-    std::size_t entries = 0, filesCompared = 0;
-    for (const auto& [folder, filesA] : A) {
-        const auto itB = B.find(folder);
-        if (itB == B.end()) continue;
-        const auto& filesB = itB->second;
+// The comparison of two response sets: differences of structure (folders, files, bodies, DOFs, grids) listed,
+// values compared entry by entry against the tolerance, the worst entry kept.
+class Comparison {
+public:
+    Comparison(const ResponseSet& A, const ResponseSet& B, double rtol, double atol)
+        : A_(A), B_(B), rtol_(rtol), atol_(atol) {}
+
+    int run() {
+        for (const auto& [folder, files] : A_)
+            if (!B_.count(folder)) structural_.push_back("frequency folder " + folder + " is only in CASE_A");
+        for (const auto& [folder, files] : B_)
+            if (!A_.count(folder)) structural_.push_back("frequency folder " + folder + " is only in CASE_B");
+        quantityScales();
+        for (const auto& [folder, filesA] : A_) {
+            const auto itB = B_.find(folder);
+            if (itB != B_.end()) compareFolder(folder, filesA, itB->second);
+        }
+        return report();
+    }
+
+private:
+    using Files = std::map<std::string, ResponseFile>;  // one frequency folder: quantity -> file
+
+    // The scale of atol: the largest |value| per quantity/body/dof over both cases.
+    void quantityScales() {
+        for (const ResponseSet* S : {&A_, &B_})
+            for (const auto& [folder, files] : *S)
+                for (const auto& [q, f] : files)
+                    for (const auto& [body, r] : f.bodies)
+                        for (const auto& row : r.value)
+                            for (std::size_t k = 0; k < row.size() && k < r.dofs.size(); ++k) {
+                                double& s = scale_[q + "/" + body + "/" + r.dofs[k]];
+                                if (std::isfinite(std::abs(row[k]))) s = std::max(s, std::abs(row[k]));
+                            }
+    }
+
+    void compareFolder(const std::string& folder, const Files& filesA, const Files& filesB) {
         for (const auto& [q, fb] : filesB)
-            if (!filesA.count(q)) structural.push_back(folder + "/" + q + " is only in CASE_B");
+            if (!filesA.count(q)) structural_.push_back(folder + "/" + q + " is only in CASE_B");
         for (const auto& [q, fa] : filesA) {
             const auto jt = filesB.find(q);
-            if (jt == filesB.end()) { structural.push_back(folder + "/" + q + " is only in CASE_A"); continue; }
-            const ResponseFile& fb = jt->second;
-            const std::string at = folder + "/" + q;
-            ++filesCompared;
-            if (!(std::abs(fa.frequency - fb.frequency) <= rtol * std::max(std::abs(fa.frequency), std::abs(fb.frequency))))
-                structural.push_back(at + ": frequency " + num(fa.frequency) + " in CASE_A, " + num(fb.frequency) + " in CASE_B");
-            if (fa.directions.size() != fb.directions.size()) {
-                structural.push_back(at + ": " + std::to_string(fa.directions.size()) + " directions in CASE_A, " +
-                                     std::to_string(fb.directions.size()) + " in CASE_B");
-                continue;
-            }
-            for (std::size_t j = 0; j < fa.directions.size(); ++j)
-                if (!(std::abs(fa.directions[j] - fb.directions[j]) <= 1e-9 + rtol * std::abs(fa.directions[j])))
-                    structural.push_back(at + ": direction " + num(fa.directions[j]) + " in CASE_A, " +
-                                         num(fb.directions[j]) + " in CASE_B");
-            for (const auto& [body, rb] : fb.bodies)
-                if (!fa.bodies.count(body)) structural.push_back(at + ": body " + body + " is only in CASE_B");
-            for (const auto& [body, ra] : fa.bodies) {
-                const auto kt = fb.bodies.find(body);
-                if (kt == fb.bodies.end()) { structural.push_back(at + ": body " + body + " is only in CASE_A"); continue; }
-                const BodyResponse& rb = kt->second;
-                if (ra.dofs != rb.dofs) { structural.push_back(at + ": body " + body + " has different dofs"); continue; }
-                for (std::size_t j = 0; j < ra.value.size() && j < rb.value.size(); ++j)
-                    for (std::size_t k = 0; k < ra.dofs.size(); ++k) {
-                        const auto a = ra.value[j][k], b = rb.value[j][k];
-                        const double s = scale[q + "/" + body + "/" + ra.dofs[k]];
-                        const double tol = atol * s + rtol * std::max(std::abs(a), std::abs(b));
-                        const double err = std::abs(a - b);
-                        double ratio = tol > 0 ? err / tol : (err > 0 ? INFINITY : 0.0);
-                        if (!std::isfinite(std::abs(a)) || !std::isfinite(std::abs(b))) ratio = INFINITY;
-                        ++entries;
-                        if (ratio > worst.ratio || (std::isnan(worst.ratio))) {
-                            worst.ratio = ratio;
-                            worst.a = a;
-                            worst.b = b;
-                            worst.where = "frequency " + folder + " rad/s, direction " + num(fa.directions[j]) +
-                                          " deg, body " + body + ", dof " + ra.dofs[k] + ", " + q;
-                        }
-                    }
-            }
+            if (jt == filesB.end()) { structural_.push_back(folder + "/" + q + " is only in CASE_A"); continue; }
+            compareFile(folder, q, fa, jt->second);
         }
     }
-    for (const std::string& s : structural) std::cout << "differs: " << s << '\n';
-    if (worst.ratio >= 0)
-        std::cout << "worst entry: " << worst.where << ": CASE_A " << cnum(worst.a) << ", CASE_B " << cnum(worst.b)
-                  << ", |A-B| = " << num(std::abs(worst.a - worst.b)) << " (" << num(worst.ratio)
-                  << " x tolerance)\n";
-    std::cout << "compared " << entries << " entries in " << filesCompared << " files\n";
-    const bool differ = !structural.empty() || worst.ratio > 1 || std::isnan(worst.ratio);
-    std::cout << (differ ? "the cases differ\n" : "the cases agree\n");
-    return differ ? 1 : 0;
+
+    void compareFile(const std::string& folder, const std::string& q, const ResponseFile& fa, const ResponseFile& fb) {
+        const std::string at = folder + "/" + q;
+        ++filesCompared_;
+        if (!(std::abs(fa.frequency - fb.frequency) <= rtol_ * std::max(std::abs(fa.frequency), std::abs(fb.frequency))))
+            structural_.push_back(at + ": frequency " + num(fa.frequency) + " in CASE_A, " + num(fb.frequency) + " in CASE_B");
+        if (fa.directions.size() != fb.directions.size()) {
+            structural_.push_back(at + ": " + std::to_string(fa.directions.size()) + " directions in CASE_A, " +
+                                  std::to_string(fb.directions.size()) + " in CASE_B");
+            return;
+        }
+        for (std::size_t j = 0; j < fa.directions.size(); ++j)
+            if (!(std::abs(fa.directions[j] - fb.directions[j]) <= 1e-9 + rtol_ * std::abs(fa.directions[j])))
+                structural_.push_back(at + ": direction " + num(fa.directions[j]) + " in CASE_A, " +
+                                      num(fb.directions[j]) + " in CASE_B");
+        for (const auto& [body, rb] : fb.bodies)
+            if (!fa.bodies.count(body)) structural_.push_back(at + ": body " + body + " is only in CASE_B");
+        for (const auto& [body, ra] : fa.bodies) {
+            const auto kt = fb.bodies.find(body);
+            if (kt == fb.bodies.end()) { structural_.push_back(at + ": body " + body + " is only in CASE_A"); continue; }
+            const BodyResponse& rb = kt->second;
+            if (ra.dofs != rb.dofs) { structural_.push_back(at + ": body " + body + " has different dofs"); continue; }
+            compareValues(folder, q, fa, body, ra, rb);
+        }
+    }
+
+    // |a - b| against atol * scale + rtol * max(|a|, |b|) for every direction and DOF of one body.
+    void compareValues(const std::string& folder, const std::string& q, const ResponseFile& fa, const std::string& body,
+                       const BodyResponse& ra, const BodyResponse& rb) {
+        for (std::size_t j = 0; j < ra.value.size() && j < rb.value.size(); ++j)
+            for (std::size_t k = 0; k < ra.dofs.size(); ++k) {
+                const auto a = ra.value[j][k], b = rb.value[j][k];
+                const double s = scale_[q + "/" + body + "/" + ra.dofs[k]];
+                const double tol = atol_ * s + rtol_ * std::max(std::abs(a), std::abs(b));
+                const double err = std::abs(a - b);
+                double ratio = tol > 0 ? err / tol : (err > 0 ? INFINITY : 0.0);
+                if (!std::isfinite(std::abs(a)) || !std::isfinite(std::abs(b))) ratio = INFINITY;
+                ++entries_;
+                if (ratio > worst_.ratio || (std::isnan(worst_.ratio))) {
+                    worst_.ratio = ratio;
+                    worst_.a = a;
+                    worst_.b = b;
+                    worst_.where = "frequency " + folder + " rad/s, direction " + num(fa.directions[j]) + " deg, body " +
+                                   body + ", dof " + ra.dofs[k] + ", " + q;
+                }
+            }
+    }
+
+    int report() const {
+        for (const std::string& s : structural_) std::cout << "differs: " << s << '\n';
+        if (worst_.ratio >= 0)
+            std::cout << "worst entry: " << worst_.where << ": CASE_A " << cnum(worst_.a) << ", CASE_B "
+                      << cnum(worst_.b) << ", |A-B| = " << num(std::abs(worst_.a - worst_.b)) << " ("
+                      << num(worst_.ratio) << " x tolerance)\n";
+        std::cout << "compared " << entries_ << " entries in " << filesCompared_ << " files\n";
+        const bool differ = !structural_.empty() || worst_.ratio > 1 || std::isnan(worst_.ratio);
+        std::cout << (differ ? "the cases differ\n" : "the cases agree\n");
+        return differ ? 1 : 0;
+    }
+
+    const ResponseSet& A_;
+    const ResponseSet& B_;
+    const double rtol_, atol_;
+    std::map<std::string, double> scale_;
+    std::vector<std::string> structural_;
+    Worst worst_;
+    std::size_t entries_ = 0, filesCompared_ = 0;
+};
+
+int compare(const ResponseSet& A, const ResponseSet& B, double rtol, double atol) {
+    return Comparison(A, B, rtol, atol).run();
 }
 
 bool parseTolerance(const char* s, double& out) {
