@@ -23,6 +23,11 @@ add_test(NAME includeGraph COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_
 add_test(NAME includeGraphSelftest
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_includes.py --selftest)
 
+# Issue 8's code shape: function size (lizard) and runs of six lines that stand twice in src/.
+add_test(NAME codeShape COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/quality/check_code_shape.py)
+add_test(NAME codeShapeSelftest
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/quality/check_code_shape.py --selftest)
+
 # Reference cases in cases/, listed with their tolerances in tests/regression.yaml.
 add_test(NAME regression
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression.py
