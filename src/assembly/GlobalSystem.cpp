@@ -143,8 +143,8 @@ void GlobalAssembler::reportNonFinite(double omega, const FrequencySystem& ws) c
     for (Eigen::Index i = 0; i < ws.termMagnitude.rows(); ++i)
         if (!ws.termMagnitude.row(i).allFinite())
             throw InputError(model_.control.frequenciesAt,
-                             "found the frequency " + formatG(omega, 10) + " rad/s, at which the terms of the equation of " +
-                                 rowLabel(i) +
+                             "found the frequency " + formatG(omega, 10) +
+                                 " rad/s, at which the terms of the equation of " + rowLabel(i) +
                                  " sum to a value that is not finite; expected frequencies at which "
                                  "the equation of motion's coefficients are finite");
     for (Eigen::Index i = 0; i < ws.active.rows(); ++i) {

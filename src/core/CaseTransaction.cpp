@@ -154,16 +154,20 @@ struct JournalLine {
     std::size_t count(const std::string& s) const {
         std::size_t v = 0;
         const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-        if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size()) throw damaged("found " + quoteInput(text));
+        if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size())
+            throw damaged("found " + quoteInput(text));
         return v;
     }
     std::string casePath(const std::string& path) const {
-        if (!safeRelativePath(path)) throw damaged("found the path " + quoteInput(path) + ", expected one inside the case");
+        if (!safeRelativePath(path))
+            throw damaged("found the path " + quoteInput(path) + ", expected one inside the case");
         return path;
     }
 };
 
-void journalProcess(const JournalLine& l, Journal& j) { j.pid = static_cast<pid_t>(l.count(l.rest)); }
+void journalProcess(const JournalLine& l, Journal& j) {
+    j.pid = static_cast<pid_t>(l.count(l.rest));
+}
 
 void journalStaging(const JournalLine& l, Journal& j) {
     if (stagingPid(l.rest) == 0 || l.rest.rfind(stagingPrefix, 0) != 0)
@@ -218,7 +222,8 @@ Journal parseJournal(const std::string& text) {
             throw l.damaged("found " + quoteInput(l.text));
         }
     }
-    if (!ended || j.staging.empty()) throw damagedJournal(line, "it has no end line");  // written whole and renamed: never torn
+    if (!ended || j.staging.empty())
+        throw damagedJournal(line, "it has no end line");  // written whole and renamed: never torn
     return j;
 }
 
@@ -500,7 +505,8 @@ void planSteps(const fs::path& caseDir, Journal& j, const std::vector<OutputTarg
     for (std::size_t k = 0; k < removals.size(); ++k) j.steps.push_back({Journal::Kind::remove, k, removals[k]});
     for (const Journal::Step& st : j.steps)
         if (!safeRelativePath(st.path))
-            throw std::runtime_error("found the output path " + quoteInput(st.path) + ", expected a path inside the case");
+            throw std::runtime_error("found the output path " + quoteInput(st.path) +
+                                     ", expected a path inside the case");
 }
 
 // Up to the commit point: a failure (or a signal) removes the staging folder and leaves the case as it was.
@@ -520,7 +526,8 @@ void stageAndJournal(const fs::path& caseDir, Journal& j, const std::vector<Outp
         movePath(staging / "journal", caseDir / caseJournalName, j.staging + "/journal", caseJournalName);
     } catch (const std::exception& e) {
         removeTree(staging);
-        if (pendingSignal != 0) dieOfSignal(pendingSignal, log, "removed the staging folder, the case is as it was", true);
+        if (pendingSignal != 0)
+            dieOfSignal(pendingSignal, log, "removed the staging folder, the case is as it was", true);
         throw std::runtime_error(std::string(e.what()) + " (the case is as it was)");
     }
 }

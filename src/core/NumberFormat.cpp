@@ -28,9 +28,13 @@ std::string formatNumber(double x, int precision) {
     return s;
 }
 
-std::string formatG(double x, int precision) { return printfForm(x, std::chars_format::general, precision); }
+std::string formatG(double x, int precision) {
+    return printfForm(x, std::chars_format::general, precision);
+}
 
-std::string formatE(double x, int precision) { return printfForm(x, std::chars_format::scientific, precision); }
+std::string formatE(double x, int precision) {
+    return printfForm(x, std::chars_format::scientific, precision);
+}
 
 std::string formatShortest(double x) {
     char buf[40];

@@ -4,7 +4,9 @@
 
 namespace ofreq::dict {
 
-std::string defaultText(double v) { return formatG(v, 10); }
+std::string defaultText(double v) {
+    return formatG(v, 10);
+}
 
 std::string defaultText(int v) {
     return std::to_string(v);

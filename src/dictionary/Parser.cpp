@@ -299,9 +299,9 @@ private:
         const bool atEnd = t.kind == Token::Kind::End;
         fail(t, e.path(),
              std::string("found ") + found + ", expected ';' after the value of " + e.keyword() +
-                 (atEnd || out.empty() ? std::string()
-                                       : " (is a ';' missing at the end of line " + std::to_string(out.back().line) +
-                                             "?)"));
+                 (atEnd || out.empty()
+                      ? std::string()
+                      : " (is a ';' missing at the end of line " + std::to_string(out.back().line) + "?)"));
     }
 
     // `mass 5 <newline> float {`: the last word is the next sub-dictionary's keyword, so the ';' is
@@ -325,7 +325,8 @@ private:
             // `key $dict;` copies the dictionary; anywhere else a dictionary cannot stand.
             if (!out.empty() || !f.peek().isPunct(';'))
                 fail(t, e.path(),
-                     "found $" + quoteInput(t.text.substr(1)) + ", a dictionary, inside a value; expected a value macro");
+                     "found $" + quoteInput(t.text.substr(1)) +
+                         ", a dictionary, inside a value; expected a value macro");
             spendMacroTokens(sizeOf(m->dict()), t, e.path());
             f.next();
             auto copy = std::make_unique<Dictionary>(m->dict());

@@ -63,8 +63,8 @@ HydroSymmetry readSymmetry(const dict::Entry& e, HydroDatabase& db) {
     if (*s == HydroSymmetry::xz && !onMirrorPlane(db.referencePoint)) {
         throw InputError(e.location(), std::string("symmetry xz mirrors in the global plane y = 0; referencePoint "
                                                    "(line ") +
-                                           std::to_string(db.referencePointAt.firstLine) + ") has y = " + formatG(db.referencePoint.y(), 10) +
-                                           ", expected y = 0 (or symmetry none)");
+                                           std::to_string(db.referencePointAt.firstLine) + ") has y = " +
+                                           formatG(db.referencePoint.y(), 10) + ", expected y = 0 (or symmetry none)");
     }
     return *s;
 }
@@ -163,7 +163,8 @@ HydroCrossBlock readCrossBlock(const dict::Entry& e, const HydroDatabase& db) {
         probe.open("a matrix row");
         cols = static_cast<Eigen::Index>(probe.countItems());
     }
-    if (cols == 0) throw InputError(am.location(), "found an empty matrix row, expected one number per DOF of " + block.otherName);
+    if (cols == 0)
+        throw InputError(am.location(), "found an empty matrix row, expected one number per DOF of " + block.otherName);
     block.addedMass = readMatrixSeries(am, nf, n, cols, "cross-body added mass matrices");
     block.damping = readMatrixSeries(b.lookup("damping"), nf, n, cols, "cross-body damping matrices");
     if (const dict::Entry* s = b.find("stiffness")) block.stiffness = dict::readMatrix(*s, n, cols);

@@ -101,7 +101,8 @@ std::string headingCoverage(const std::vector<double>& directions, HydroSymmetry
     double lo = -last;
     lo += 360.0 * std::ceil((first - lo) / 360.0);
     if (lo >= first + 360.0) lo -= 360.0;
-    const std::string mirrored = "[" + formatG(lo, 10) + ", " + formatG(lo + (last - first), 10) + "] degrees (+ 360 k)";
+    const std::string mirrored =
+        "[" + formatG(lo, 10) + ", " + formatG(lo + (last - first), 10) + "] degrees (+ 360 k)";
     if (symmetry == HydroSymmetry::xz) return s + " or, by its symmetry xz, the mirrored range " + mirrored;
     return s + " (a database of a hull symmetric about the xz plane may declare `symmetry xz;` to cover also " +
            mirrored + ", docs/hydro-data.md)";
@@ -140,9 +141,9 @@ std::optional<std::string> symmetryWarning(const HydroDatabase& db, const std::v
                 ++worst.count;
                 if (v / threshold <= worst.excess) continue;
                 worst.excess = v / threshold;
-                worst.what = "the " + std::string(dofName(d)) + " excitation at heading " + formatG(beta, 10) + " degrees" +
-                             atFrequency(db.frequencies[static_cast<std::size_t>(k)]) + " is " + formatG(v, 4) + ", " +
-                             formatE(v / even, 2) +
+                worst.what = "the " + std::string(dofName(d)) + " excitation at heading " + formatG(beta, 10) +
+                             " degrees" + atFrequency(db.frequencies[static_cast<std::size_t>(k)]) + " is " +
+                             formatG(v, 4) + ", " + formatE(v / even, 2) +
                              " of the largest surge, heave or pitch excitation there (more than 1e-3; a heading "
                              "along x drives no sway, roll or yaw of a symmetric hull)";
             }

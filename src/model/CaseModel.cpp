@@ -45,8 +45,8 @@ void checkRange(const std::vector<double>& grid, const std::vector<double>& valu
         if (!bracket(grid, v))
             throw InputError(where, std::string("found the run's ") + what + " " + formatG(v, 10) + " " + unit +
                                         " outside the hydrodynamic database of body " + bodyName + ", expected a " +
-                                        what + " in its range [" + formatG(grid.front(), 10) + ", " + formatG(grid.back(), 10) + "] " +
-                                        unit);
+                                        what + " in its range [" + formatG(grid.front(), 10) + ", " +
+                                        formatG(grid.back(), 10) + "] " + unit);
 }
 
 // The hydroData of one body: its DOFs, reference point and range checked against the body and the run.
@@ -67,8 +67,8 @@ void attachHydro(Body& body, const HydroDatabase& db, const dict::Entry& hydroEn
                          "found the database reference point (" + formatG(db.referencePoint.x(), 10) + " " +
                              formatG(db.referencePoint.y(), 10) + " " + formatG(db.referencePoint.z(), 10) +
                              "), which differs from the referencePoint (" + formatG(body.referencePoint.x(), 10) + " " +
-                             formatG(body.referencePoint.y(), 10) + " " + formatG(body.referencePoint.z(), 10) + ") of body " +
-                             body.name + ", expected the same point (oFreq does not move databases)");
+                             formatG(body.referencePoint.y(), 10) + " " + formatG(body.referencePoint.z(), 10) +
+                             ") of body " + body.name + ", expected the same point (oFreq does not move databases)");
     checkRange(db.frequencies, control.frequencies, db.frequenciesAt, body.name, "frequency", "rad/s");
     // Directions: the database's own or, with `symmetry xz`, their mirrors in y = 0 (hydro/Symmetry.hpp).
     for (double beta : control.directions)
@@ -80,8 +80,8 @@ void attachHydro(Body& body, const HydroDatabase& db, const dict::Entry& hydroEn
     std::string mirrored;  // never silent: the log lists the headings that the symmetry serves
     for (double beta : control.directions)
         if (headingSource(db.directions, db.symmetry, beta)->mirrored)
-            mirrored +=
-                (mirrored.empty() ? "" : ", ") + formatG(beta, 10) + " from " + formatG(*mirroredHeading(db.directions, beta), 10);
+            mirrored += (mirrored.empty() ? "" : ", ") + formatG(beta, 10) + " from " +
+                        formatG(*mirroredHeading(db.directions, beta), 10);
     if (!mirrored.empty())
         notes.push_back("body " + body.name + ": directions by the symmetry xz of " + db.file +
                         " (mirrored in y = 0: sway, roll and yaw excitation reversed): " + mirrored + " degrees");
@@ -131,8 +131,8 @@ std::vector<double> databaseGrid(const std::vector<HydroDatabase>& hydro, const 
         for (std::size_t i = 0; i < g.size(); ++i)
             if (std::abs(h[i] - g[i]) > 1e-9 * std::max(1.0, std::abs(g[i])))
                 throw InputError(at, "found " + keyword + ", but value " + std::to_string(i + 1) + " of the " + what +
-                                         " is " + formatG(g[i], 10) + " " + unit + " in " + first.file + " and " + formatG(h[i], 10) +
-                                         " " + unit + " in " + hydro[k].file +
+                                         " is " + formatG(g[i], 10) + " " + unit + " in " + first.file + " and " +
+                                         formatG(h[i], 10) + " " + unit + " in " + hydro[k].file +
                                          "; expected all bodies' databases on one grid, or a list of " + what);
     }
     return g;
@@ -213,12 +213,14 @@ private:
         for (const dict::Entry& e : bodies.entries()) {
             if (e.keyword() == "FoamFile") continue;
             if (!e.isDict())
-                throw InputError(e.location(), "found a value, expected the body " + e.keyword() + " as a sub-dictionary { mass ...; }");
+                throw InputError(e.location(), "found a value, expected the body " + e.keyword() +
+                                                   " as a sub-dictionary { mass ...; }");
             checkPathName(e.keyword(), e.location(), "body");
             m_.bodies.push_back(readBodyProperties(e.dict(), e.keyword(), m_.notes));
             m_.bodyIndex.emplace(m_.bodies.back().name, m_.bodies.size() - 1);
         }
-        if (m_.bodies.empty()) throw InputError(bodies.location(), "found no bodies, expected at least one body sub-dictionary");
+        if (m_.bodies.empty())
+            throw InputError(bodies.location(), "found no bodies, expected at least one body sub-dictionary");
         hydroAt_.assign(m_.bodies.size(), nullptr);
     }
 
@@ -327,8 +329,9 @@ private:
                                                           ", expected one of the bodies in constant/bodies " +
                                                           m_.bodyList());
                 if (&m_.bodies[j] == &body)
-                    throw InputError(link.location(), "found body " + other + " linked to itself, expected another "
-                                                      "body (a force on the body's own motion is reactive)");
+                    throw InputError(link.location(), "found body " + other +
+                                                          " linked to itself, expected another "
+                                                          "body (a force on the body's own motion is reactive)");
                 if (!linked.emplace(&f, j).second)
                     throw InputError(link.location(), "found body " + other + " twice for the force " + f.name +
                                                           ", expected each linked body once");
@@ -353,7 +356,9 @@ private:
                 }
                 const std::size_t j = other->second;
                 if (j == i)
-                    throw InputError(block.where, "found a crossBody block towards the database itself, expected another body's database");
+                    throw InputError(
+                        block.where,
+                        "found a crossBody block towards the database itself, expected another body's database");
                 checkCrossBlockShapes(db, m_.hydro[static_cast<std::size_t>(m_.bodies[j].hydro)], block);
                 m_.hydroLinks.push_back({i, j, c});
                 others[c] = &m_.hydro[static_cast<std::size_t>(m_.bodies[j].hydro)];
@@ -376,7 +381,7 @@ private:
 
     const fs::path& caseDir_;
     CaseModel m_;
-    std::vector<const dict::Entry*> hydroAt_;                       // each body's hydroBody entry, or null
+    std::vector<const dict::Entry*> hydroAt_;                      // each body's hydroBody entry, or null
     std::unordered_map<std::string, std::size_t> bodyOfDatabase_;  // hydroBody -> body, each once
     std::unique_ptr<dict::Dictionary> forcesDict_;                 // kept: the definitions point into it
     std::vector<ForceDefinition> defs_;
@@ -386,6 +391,8 @@ private:
 
 }  // namespace
 
-CaseModel readCase(const fs::path& caseDir) { return CaseReader(caseDir).read(); }
+CaseModel readCase(const fs::path& caseDir) {
+    return CaseReader(caseDir).read();
+}
 
 }  // namespace ofreq

@@ -122,12 +122,12 @@ ActiveUserForce resolveActive(const ForceDefinition& f, const Body& body, const 
         if (a.frequencies.empty()) throw InputError(fe->location(), "found an empty table, expected at least one frequency");
         for (double w : runFrequencies)
             if (!bracket(a.frequencies, w)) {
-                throw InputError(fe->location(), "found the run's frequency " + formatG(w, 10) +
-                                                     " rad/s is outside this table [" +
-                                                     formatG(a.frequencies.front(), 10) + ", " +
-                                                     formatG(a.frequencies.back(), 10) + "] (force " + f.name + " on body " +
-                                                     body.name + "), expected a table that covers every frequency "
-                                                     "(tabulated forces are not extrapolated)");
+                throw InputError(fe->location(),
+                                 "found the run's frequency " + formatG(w, 10) + " rad/s is outside this table [" +
+                                     formatG(a.frequencies.front(), 10) + ", " + formatG(a.frequencies.back(), 10) +
+                                     "] (force " + f.name + " on body " + body.name +
+                                     "), expected a table that covers every frequency "
+                                     "(tabulated forces are not extrapolated)");
             }
     }
     const Eigen::Index cols = a.frequencies.empty() ? 1 : static_cast<Eigen::Index>(a.frequencies.size());

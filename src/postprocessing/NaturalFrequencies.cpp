@@ -112,8 +112,7 @@ struct SingularMass {
 class NaturalFrequencySearch {
 public:
     NaturalFrequencySearch(const GlobalAssembler& assembler, NaturalFrequencies& result)
-        : problem_(assembler), labels_(assembler.layout().labels), grid_(assembler.radiationGrid()),
-          result_(result) {}
+        : problem_(assembler), labels_(assembler.layout().labels), grid_(assembler.radiationGrid()), result_(result) {}
 
     void run() {
         // Without databases M and K0 do not depend on omega: one evaluation gives every root.

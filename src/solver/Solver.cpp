@@ -11,7 +11,9 @@ namespace ofreq {
 
 namespace {
 
-std::string frequencyText(double omega) { return formatG(omega, 10) + " rad/s"; }
+std::string frequencyText(double omega) {
+    return formatG(omega, 10) + " rad/s";
+}
 
 // z / |z|, and 1 for z = 0: the complex sign vector of Higham's estimator.
 VectorXc signs(const VectorXc& y) {
@@ -147,7 +149,8 @@ Equilibration equilibrate(const MatrixXc& reactive, const MatrixX& termMagnitude
         rowScale(i) = m > 0 ? 1.0 / m : 1.0;
         if (m > 0) continue;
         // A row of terms that sum to exactly zero is an exact cancellation, not a missing force.
-        (termMagnitude.row(i).maxCoeff() > 0 ? empty.cancelled : empty.zeroRows) += " " + labels[static_cast<std::size_t>(i)];
+        (termMagnitude.row(i).maxCoeff() > 0 ? empty.cancelled : empty.zeroRows) +=
+            " " + labels[static_cast<std::size_t>(i)];
     }
     for (Eigen::Index j = 0; j < n; ++j) {
         const double m = (rowScale.asDiagonal() * reactive.col(j)).unaryExpr(size).maxCoeff();
@@ -219,8 +222,8 @@ std::vector<std::string> conditionWarnings(const Solution& s, double omega, cons
         std::string dofs;
         for (const std::string& d : s.sensitiveDofs) dofs += " " + d;
         out.push_back("warning: the motions at omega = " + at +
-                      " are sensitive to the coefficients (componentwise condition " + formatE(s.condition, 3) +
-                      " > " + formatShortest(limits.conditionWarn) + "), from the DOFs" + dofs +
+                      " are sensitive to the coefficients (componentwise condition " + formatE(s.condition, 3) + " > " +
+                      formatShortest(limits.conditionWarn) + "), from the DOFs" + dofs +
                       ": a resonance with little damping?");
     }
     return out;

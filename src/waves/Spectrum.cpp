@@ -13,7 +13,9 @@ double Spectrum::peakPeriod() const {
 
 namespace detail {
 
-std::string num(double v) { return formatG(v, 6); }
+std::string num(double v) {
+    return formatG(v, 6);
+}
 
 void require(bool ok, const char* what) {
     if (!ok) throw std::invalid_argument(std::string("waves::Spectrum: ") + what);

@@ -8,7 +8,9 @@
 
 namespace ofreq::waves::reading {
 
-std::string num(double v) { return formatG(v, 10); }
+std::string num(double v) {
+    return formatG(v, 10);
+}
 
 const dict::Entry& required(const dict::Dictionary& d, const char* keyword, const std::string& hint) {
     if (const dict::Entry* e = d.find(keyword)) return *e;

@@ -1,15 +1,16 @@
 #include "writers/CaseOutput.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <sys/statvfs.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <limits>
-#include <fcntl.h>
 #include <set>
 #include <stdexcept>
-#include <sys/stat.h>
-#include <sys/statvfs.h>
-#include <unistd.h>
 
 #include "core/FoamHeader.hpp"
 #include "core/NumberFormat.hpp"

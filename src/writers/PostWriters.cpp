@@ -47,11 +47,12 @@ std::string pointResponseFile(const CaseModel& model, const std::vector<BodyPoin
                               const std::vector<std::vector<MatrixXc>>& values, std::size_t f, Quantity q,
                               const std::string& timeName) {
     const int p = model.control.writePrecision;
-    std::string s = frequencyFileStart(
-        model, f, "pointResponse", timeName, pointResponseFileName(q),
-        "// oFreq " + q.name() + " of points, x_p = xi + theta x (p - referencePoint), per unit wave amplitude,\n"
-        "// time dependence exp(+i omega t); translations of the point along global x y z: " +
-            q.translationUnits() + ".\n");
+    std::string s =
+        frequencyFileStart(model, f, "pointResponse", timeName, pointResponseFileName(q),
+                           "// oFreq " + q.name() +
+                               " of points, x_p = xi + theta x (p - referencePoint), per unit wave amplitude,\n"
+                               "// time dependence exp(+i omega t); translations of the point along global x y z: " +
+                               q.translationUnits() + ".\n");
     for (std::size_t i = 0; i < points.size(); ++i) {
         const BodyPoint& bp = points[i];
         s += "\n" + bp.name + "\n{\n    body    " + model.bodies[bp.body].name + ";\n    position (";
@@ -149,11 +150,12 @@ std::string powerFile(const CaseModel& model, const PowerSettings& power, const 
                       std::size_t f, const std::string& timeName) {
     const int p = model.control.writePrecision;
     const double omega = model.control.frequencies[f];
-    std::string s = frequencyFileStart(
-        model, f, "absorbedPower", timeName, "power",
-        "// oFreq mean absorbed power of each absorber of constant/power, P = -1/2 Re sum conj(V) . F over its forces,\n"
-        "// in W per (m of wave amplitude)^2, one value per direction; captureWidth = P / J (m), J = rho g^2 / (4 omega)\n"
-        "// the deep-water energy flux of a unit-amplitude wave.\n");
+    std::string s = frequencyFileStart(model, f, "absorbedPower", timeName, "power",
+                                       "// oFreq mean absorbed power of each absorber of constant/power, P = -1/2 Re "
+                                       "sum conj(V) . F over its forces,\n"
+                                       "// in W per (m of wave amplitude)^2, one value per direction; captureWidth = P "
+                                       "/ J (m), J = rho g^2 / (4 omega)\n"
+                                       "// the deep-water energy flux of a unit-amplitude wave.\n");
     for (std::size_t k = 0; k < power.absorbers.size(); ++k) {
         const VectorX& pw = absorbed[k];
         s += "\n" + power.absorbers[k].name + "\n{\n    power           (";
@@ -258,7 +260,8 @@ std::string statisticsFile(const CaseModel& model, const SeaStateRun& run, const
 std::string pointStatisticsFile(const CaseModel& model, const SeaStateRun& run, const SeaStateResults& r,
                                 const std::vector<BodyPoint>& points, std::size_t k) {
     const Quantity q = model.control.outputs[k];
-    std::string s = foamFileHeader("responseStatistics", "postProcessing/statistics/" + run.state.name, pointResponseFileName(q));
+    std::string s =
+        foamFileHeader("responseStatistics", "postProcessing/statistics/" + run.state.name, pointResponseFileName(q));
     s += "// oFreq statistics of the points' " + q.name() + " along global x y z\n";
     seaStateHeader(s, run);
     for (std::size_t i = 0; i < points.size(); ++i) {

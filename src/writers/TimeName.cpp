@@ -24,7 +24,8 @@ std::vector<std::string> frequencyFolderNames(const std::vector<double>& frequen
     const bool increasing = std::is_sorted(frequencies.begin(), frequencies.end());
     const auto collision = [&](std::size_t i, double other) {
         throw InputError({"system/controlDict", 0, 0, "controlDict/frequencies"},
-                         "found the frequencies " + formatG(other, 17) + " and " + formatG(frequencies[i], 17) + ", which would both be written to the folder " + names[i] +
+                         "found the frequencies " + formatG(other, 17) + " and " + formatG(frequencies[i], 17) +
+                             ", which would both be written to the folder " + names[i] +
                              "; expected frequencies that differ in their first 12 significant digits");
     };
     for (int p = first; p <= last; ++p) {

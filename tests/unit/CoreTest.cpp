@@ -35,9 +35,22 @@ TEST(Log, KeepsTheOrderInWhichThingsWereSaidAndMarksWarnings) {
 
 // formatG and formatE replace the local snprintf formatters: the C library's printf is their specification.
 TEST(NumberFormat, FormatGAndFormatEWriteWhatPrintfWrites) {
-    const double values[] = {0.0, -0.0, 1e-8, 1e8, 1e14, 1e-14, 0.1, 2.5e-5, 123456789012.0, -3.14159265358979,
-                             6.02214076e23, 1.0 / 3.0, 5e-324, 1.7976931348623157e308,
-                             std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+    const double values[] = {0.0,
+                             -0.0,
+                             1e-8,
+                             1e8,
+                             1e14,
+                             1e-14,
+                             0.1,
+                             2.5e-5,
+                             123456789012.0,
+                             -3.14159265358979,
+                             6.02214076e23,
+                             1.0 / 3.0,
+                             5e-324,
+                             1.7976931348623157e308,
+                             std::numeric_limits<double>::infinity(),
+                             -std::numeric_limits<double>::infinity()};
     for (double x : values)
         for (int p : {2, 3, 4, 6, 10, 12, 17}) {
             char g[64], e[64], format[16];
@@ -65,8 +78,9 @@ TEST(NumberFormat, ShortestWritesALimitAsACaseFileWould) {
 
 // The header of docs/output.md, written out by hand.
 TEST(FoamHeader, WritesTheHeaderOfEveryOutputDictionaryAndRecognisesIt) {
-    const std::string want = "FoamFile\n{\n    version     2.0;\n    format      ascii;\n    class       bodyResponse;\n"
-                             "    location    \"0.5\";\n    object      motion;\n}\n";
+    const std::string want =
+        "FoamFile\n{\n    version     2.0;\n    format      ascii;\n    class       bodyResponse;\n"
+        "    location    \"0.5\";\n    object      motion;\n}\n";
     EXPECT_EQ(foamFileHeader("bodyResponse", "0.5", "motion"), want);
     std::string appended = "x";
     appendFoamFileHeader(appended, "bodyResponse", "0.5", "motion");

@@ -342,11 +342,13 @@ TEST(SolverWarnings, QuoteTheLimitsInUse) {
     s.sensitiveDofs = {"float:heave", "float:pitch"};
     const std::vector<std::string> byDefault = conditionWarnings(s, 0.5);
     ASSERT_EQ(byDefault.size(), 2u);
-    EXPECT_EQ(byDefault[0], "warning: the equation of motion at omega = 0.5 rad/s is ill-conditioned (rcond 2.500e-09 "
-                            "< 1e-8): its motions may carry large round-off");
-    EXPECT_EQ(byDefault[1], "warning: the motions at omega = 0.5 rad/s are sensitive to the coefficients (componentwise "
-                            "condition 3.000e+09 > 1e8), from the DOFs float:heave float:pitch: a resonance with "
-                            "little damping?");
+    EXPECT_EQ(byDefault[0],
+              "warning: the equation of motion at omega = 0.5 rad/s is ill-conditioned (rcond 2.500e-09 "
+              "< 1e-8): its motions may carry large round-off");
+    EXPECT_EQ(byDefault[1],
+              "warning: the motions at omega = 0.5 rad/s are sensitive to the coefficients (componentwise "
+              "condition 3.000e+09 > 1e8), from the DOFs float:heave float:pitch: a resonance with "
+              "little damping?");
     SolverLimits strict;
     strict.warn = 1e-6;
     strict.conditionWarn = 2.5e3;

@@ -29,7 +29,9 @@ struct Worst {
     std::complex<double> a, b;
 };
 
-std::string num(double x) { return ofreq::formatG(x, 12); }  // oFreqDiff's reports: 12 significant digits
+std::string num(double x) {
+    return ofreq::formatG(x, 12);
+}  // oFreqDiff's reports: 12 significant digits
 
 std::string cnum(std::complex<double> z) { return "(" + num(z.real()) + " " + num(z.imag()) + ")"; }
 
@@ -74,7 +76,10 @@ private:
             if (!filesA.count(q)) structural_.push_back(folder + "/" + q + " is only in CASE_B");
         for (const auto& [q, fa] : filesA) {
             const auto jt = filesB.find(q);
-            if (jt == filesB.end()) { structural_.push_back(folder + "/" + q + " is only in CASE_A"); continue; }
+            if (jt == filesB.end()) {
+                structural_.push_back(folder + "/" + q + " is only in CASE_A");
+                continue;
+            }
             compareFile(folder, q, fa, jt->second);
         }
     }
@@ -82,8 +87,10 @@ private:
     void compareFile(const std::string& folder, const std::string& q, const ResponseFile& fa, const ResponseFile& fb) {
         const std::string at = folder + "/" + q;
         ++filesCompared_;
-        if (!(std::abs(fa.frequency - fb.frequency) <= rtol_ * std::max(std::abs(fa.frequency), std::abs(fb.frequency))))
-            structural_.push_back(at + ": frequency " + num(fa.frequency) + " in CASE_A, " + num(fb.frequency) + " in CASE_B");
+        if (!(std::abs(fa.frequency - fb.frequency) <=
+              rtol_ * std::max(std::abs(fa.frequency), std::abs(fb.frequency))))
+            structural_.push_back(at + ": frequency " + num(fa.frequency) + " in CASE_A, " + num(fb.frequency) +
+                                  " in CASE_B");
         if (fa.directions.size() != fb.directions.size()) {
             structural_.push_back(at + ": " + std::to_string(fa.directions.size()) + " directions in CASE_A, " +
                                   std::to_string(fb.directions.size()) + " in CASE_B");
@@ -97,9 +104,15 @@ private:
             if (!fa.bodies.count(body)) structural_.push_back(at + ": body " + body + " is only in CASE_B");
         for (const auto& [body, ra] : fa.bodies) {
             const auto kt = fb.bodies.find(body);
-            if (kt == fb.bodies.end()) { structural_.push_back(at + ": body " + body + " is only in CASE_A"); continue; }
+            if (kt == fb.bodies.end()) {
+                structural_.push_back(at + ": body " + body + " is only in CASE_A");
+                continue;
+            }
             const BodyResponse& rb = kt->second;
-            if (ra.dofs != rb.dofs) { structural_.push_back(at + ": body " + body + " has different dofs"); continue; }
+            if (ra.dofs != rb.dofs) {
+                structural_.push_back(at + ": body " + body + " has different dofs");
+                continue;
+            }
             compareValues(folder, q, fa, body, ra, rb);
         }
     }
@@ -120,8 +133,8 @@ private:
                     worst_.ratio = ratio;
                     worst_.a = a;
                     worst_.b = b;
-                    worst_.where = "frequency " + folder + " rad/s, direction " + num(fa.directions[j]) + " deg, body " +
-                                   body + ", dof " + ra.dofs[k] + ", " + q;
+                    worst_.where = "frequency " + folder + " rad/s, direction " + num(fa.directions[j]) +
+                                   " deg, body " + body + ", dof " + ra.dofs[k] + ", " + q;
                 }
             }
     }
