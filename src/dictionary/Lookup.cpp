@@ -1,13 +1,11 @@
 #include "dictionary/Lookup.hpp"
 
-#include <cstdio>
+#include "core/NumberFormat.hpp"
 
 namespace ofreq::dict {
 
 std::string defaultText(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.10g", v);
-    return buf;
+    return formatG(v, 10);
 }
 
 std::string defaultText(int v) {

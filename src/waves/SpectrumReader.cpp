@@ -2,16 +2,14 @@
 
 #include <cfloat>
 #include <cmath>
-#include <cstdio>
 
+#include "core/NumberFormat.hpp"
 #include "dictionary/ValueReader.hpp"
 
 namespace ofreq::waves::reading {
 
 std::string num(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.10g", v);
-    return buf;
+    return formatG(v, 10);
 }
 
 const dict::Entry& required(const dict::Dictionary& d, const char* keyword, const std::string& hint) {
