@@ -15,6 +15,8 @@ endif()
 # Every executable (oFreq, the importers, the test programs) in build/, where the tests, bin/tools/RunFunctions
 # and tests/identity look for them; the libFuzzer targets choose build/fuzz themselves.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# Unity build, precompiled headers, ccache's sloppiness for them (docs/developing.md, "Build time").
+include(cmake/BuildSpeed.cmake)
 
 # CI's second build: AddressSanitizer and UndefinedBehaviorSanitizer, undefined behaviour fatal. Run its unit,
 # bad-input and fuzz tests with `ctest -L sanitize` (.ci/run does).
@@ -72,6 +74,10 @@ add_library(ofreqWaves STATIC src/waves/Spectrum.cpp src/waves/SeaState.cpp src/
   src/waves/spectra/Jonswap.cpp src/waves/spectra/PiersonMoskowitz.cpp src/waves/spectra/PmFamily.cpp
   src/waves/spectra/Custom.cpp)
 target_link_libraries(ofreqWaves PUBLIC ofreqDictionary)
+# Outside the unity build (cmake/BuildSpeed.cmake): these bring detail::num and detail::pi into namespace
+# ofreq, which the other files' own num and pi make ambiguous in one translation unit.
+set_source_files_properties(src/waves/spectra/Jonswap.cpp src/waves/spectra/PiersonMoskowitz.cpp
+  src/waves/spectra/PmFamily.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 add_library(ofreqAssembly STATIC
   src/assembly/MomentumMatrix.cpp src/assembly/UserForces.cpp src/assembly/HydroMatrices.cpp
@@ -135,3 +141,4 @@ endif()
 if(OFREQ_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+ofreq_precompile_all()

@@ -22,3 +22,6 @@ ofreq_importer(capytaineToOFreq ofreqCapytaine
   NetcdfHeader.cpp IsolatedRead.cpp NetcdfFile.cpp LabelledArray.cpp BodyLayout.cpp MassMatrixSplit.cpp Conventions.cpp
   CapytaineDataset.cpp CapytaineImport.cpp)
 target_link_libraries(ofreqCapytaine PRIVATE ofreqNetcdf)
+# Outside the unity build (cmake/BuildSpeed.cmake): its own num clashes with MassMatrixSplit.cpp's
+# in one translation unit.
+set_source_files_properties(CapytaineImport.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
