@@ -10,6 +10,7 @@
 #include "core/CrossProduct.hpp"
 #include "core/Errors.hpp"
 #include "core/FoamHeader.hpp"
+#include "core/ListText.hpp"
 #include "core/NumberFormat.hpp"
 #include "core/Text.hpp"
 
@@ -43,18 +44,8 @@ namespace {
 void num(std::string& s, double x) { appendNumber(s, x, 17); }
 
 void matrixText(std::string& s, const MatrixX& m, const char* indent) {
-    s += "(\n";
-    for (Eigen::Index i = 0; i < m.rows(); ++i) {
-        s += indent;
-        s += "    (";
-        for (Eigen::Index j = 0; j < m.cols(); ++j) {
-            if (j) s += ' ';
-            num(s, m(i, j));
-        }
-        s += ")\n";
-    }
-    s += indent;
-    s += ")";
+    appendListOfLists(s, m.rows(), m.cols(), indent,
+                      [&](std::string& t, Eigen::Index i, Eigen::Index j) { num(t, m(i, j)); });
 }
 
 void series(std::string& s, const char* keyword, const std::vector<MatrixX>& ms, const char* indent) {

@@ -8,18 +8,14 @@
 
 #include "core/CaseTransaction.hpp"
 #include "core/Log.hpp"
+#include "core/RigidBody.hpp"
 #include "core/Types.hpp"
 #include "hydro/HydroDatabase.hpp"
 
 namespace ofreq::import {
 
-struct ImportedBody {
-    std::string name;
-    double mass = 0;
-    Matrix3 inertia = Matrix3::Zero();       // about the centre of mass
-    Vector3 centreOfMass = Vector3::Zero();
-    Vector3 referencePoint = Vector3::Zero();
-    std::vector<Dof> dofs;                   // empty: all six; a subset writes only the inertia it uses
+// dofs empty: all six; a subset writes only the inertia it uses.
+struct ImportedBody : RigidBody {
     std::string hydroBody;                   // empty: none
     std::vector<std::string> forces;         // reactive forces of ImportedCase::forces
     std::string comment;                     // where the numbers came from

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/Dofs.hpp"
+#include "core/RigidBody.hpp"
 #include "core/Types.hpp"
 #include "hydro/HydroDatabase.hpp"
 #include "model/Control.hpp"
@@ -42,13 +43,8 @@ struct CrossBodyUserForce {
     SourceLocation where;             // the force's definition in constant/forces, for messages
 };
 
-struct Body {
-    std::string name;
-    double mass = 0;                  // kg
-    Matrix3 inertia = Matrix3::Zero();  // about the centre of mass, kg m^2
-    Vector3 centreOfMass = Vector3::Zero();
-    Vector3 referencePoint = Vector3::Zero();  // the point whose motions are solved for
-    std::vector<Dof> dofs;            // the body's equations, in the order of the global system
+// dofs: the body's equations, in the order of the global system.
+struct Body : RigidBody {
     std::vector<ActiveUserForce> activeForces;
     std::vector<ReactiveUserForce> reactiveForces;
     std::vector<CrossBodyUserForce> crossBodyForces;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/FoamHeader.hpp"
+#include "core/ListText.hpp"
 #include "core/NumberFormat.hpp"
 
 namespace ofreq {
@@ -89,19 +90,10 @@ void appendTableRow(std::string& s, double omega, double direction, std::string_
 }
 
 void appendValueRows(std::string& s, const Eigen::Ref<const MatrixXc>& values, int p, const char* indent) {
+    // Each column of `values` is written as one row.
     s += indent;
-    s += "(\n";
-    for (Eigen::Index j = 0; j < values.cols(); ++j) {
-        s += indent;
-        s += "    (";
-        for (Eigen::Index i = 0; i < values.rows(); ++i) {
-            if (i) s += ' ';
-            appendComplex(s, values(i, j), p);
-        }
-        s += ")\n";
-    }
-    s += indent;
-    s += ")";
+    appendListOfLists(s, values.cols(), values.rows(), indent,
+                      [&](std::string& t, Eigen::Index j, Eigen::Index i) { appendComplex(t, values(i, j), p); });
 }
 
 std::string responseTable(const CaseModel& model, const RunResults& results, std::size_t b, Quantity q) {

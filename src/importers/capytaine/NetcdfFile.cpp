@@ -3,7 +3,9 @@
 #include <netcdf.h>
 #include <netcdf_mem.h>
 
+#include <cstddef>
 #include <system_error>
+#include <utility>
 
 #include "core/RegularFile.hpp"
 #include "core/Text.hpp"
@@ -13,36 +15,30 @@ namespace ofreq::import::capytaine {
 
 namespace {
 
-const char* typeName(nc_type t) {
-    switch (t) {
-        case NC_BYTE:
-            return "byte";
-        case NC_CHAR:
-            return "char";
-        case NC_SHORT:
-            return "short";
-        case NC_INT:
-            return "int";
-        case NC_FLOAT:
-            return "float";
-        case NC_DOUBLE:
-            return "double";
-        case NC_UBYTE:
-            return "ubyte";
-        case NC_USHORT:
-            return "ushort";
-        case NC_UINT:
-            return "uint";
-        case NC_INT64:
-            return "int64";
-        case NC_UINT64:
-            return "uint64";
-        case NC_STRING:
-            return "string";
-        default:
-            return "user-defined";
-    }
+// The name a netCDF code stands for in messages, from a table of (code, name) pairs; `otherwise` for a code the
+// table does not hold.
+template <std::size_t N>
+const char* nameOf(const std::pair<int, const char*> (&table)[N], int code, const char* otherwise) {
+    for (const auto& [c, name] : table)
+        if (c == code) return name;
+    return otherwise;
 }
+
+const std::pair<int, const char*> typeNames[] = {
+    {NC_BYTE, "byte"},     {NC_CHAR, "char"},     {NC_SHORT, "short"},   {NC_INT, "int"},
+    {NC_FLOAT, "float"},   {NC_DOUBLE, "double"}, {NC_UBYTE, "ubyte"},   {NC_USHORT, "ushort"},
+    {NC_UINT, "uint"},     {NC_INT64, "int64"},   {NC_UINT64, "uint64"}, {NC_STRING, "string"},
+};
+
+const std::pair<int, const char*> formatNames[] = {
+    {NC_FORMAT_CLASSIC, "netCDF-3 classic"},
+    {NC_FORMAT_64BIT_OFFSET, "netCDF-3 64-bit offset"},
+    {NC_FORMAT_64BIT_DATA, "netCDF-3 64-bit data (CDF5)"},
+    {NC_FORMAT_NETCDF4, "netCDF-4"},
+    {NC_FORMAT_NETCDF4_CLASSIC, "netCDF-4 classic model"},
+};
+
+const char* typeName(nc_type t) { return nameOf(typeNames, t, "user-defined"); }
 
 NcVariable::Kind kindOf(nc_type t) {
     switch (t) {
@@ -138,20 +134,7 @@ NetcdfFile::~NetcdfFile() {
 std::string NetcdfFile::formatName() const {
     int format = 0;
     if (nc_inq_format(ncid_, &format) != NC_NOERR) return "unknown";
-    switch (format) {
-        case NC_FORMAT_CLASSIC:
-            return "netCDF-3 classic";
-        case NC_FORMAT_64BIT_OFFSET:
-            return "netCDF-3 64-bit offset";
-        case NC_FORMAT_64BIT_DATA:
-            return "netCDF-3 64-bit data (CDF5)";
-        case NC_FORMAT_NETCDF4:
-            return "netCDF-4";
-        case NC_FORMAT_NETCDF4_CLASSIC:
-            return "netCDF-4 classic model";
-        default:
-            return "unknown";
-    }
+    return nameOf(formatNames, format, "unknown");
 }
 
 void NetcdfFile::check(int status, const std::string& variable, const char* doing) const {
