@@ -54,7 +54,9 @@ void GlobalAssembler::assemble(double omega, FrequencySystem& ws) const {
     if (!ws.termMagnitude.allFinite() || !ws.active.allFinite()) reportNonFinite(omega, ws);
 }
 
-void GlobalAssembler::assembleReactive(double omega, FrequencySystem& ws) const { assembleOrders(omega, ws, false); }
+void GlobalAssembler::assembleReactive(double omega, FrequencySystem& ws) const {
+    assembleOrders(omega, ws, false);
+}
 
 void GlobalAssembler::assembleOrders(double omega, FrequencySystem& ws, bool active) const {
     for (std::size_t v = 0; v < constant_.size(); ++v) ws.reactive[v] = constant_[v];
@@ -202,8 +204,10 @@ void sumDerivativeOrders(const std::vector<MatrixX>& reactive, double omega, Mat
     for (std::size_t v = 1; v < reactive.size(); ++v) {
         power *= omega;
         const double sign = (v % 4 == 0 || v % 4 == 1) ? 1.0 : -1.0;  // i^v = 1, i, -1, -i
-        if (v % 2 == 0) total.real() += (sign * power) * reactive[v];
-        else total.imag() += (sign * power) * reactive[v];
+        if (v % 2 == 0)
+            total.real() += (sign * power) * reactive[v];
+        else
+            total.imag() += (sign * power) * reactive[v];
     }
 }
 

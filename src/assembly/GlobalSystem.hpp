@@ -15,7 +15,7 @@ namespace ofreq {
 struct GlobalLayout {
     std::vector<Eigen::Index> offset;  // first global row of each body
     Eigen::Index size = 0;
-    std::vector<std::string> labels;   // "body:dof" per global row, for messages
+    std::vector<std::string> labels;  // "body:dof" per global row, for messages
 };
 GlobalLayout globalLayout(const CaseModel& model);
 
@@ -29,8 +29,8 @@ struct FrequencySystem {
     // magnitudes of eq. 6.1 that the solver's componentwise condition measures against (docs/mathematics.md 7).
     std::vector<MatrixX> magnitude;
     MatrixX termMagnitude;
-    HydroMatrices hydro;            // scratch
-    MatrixX cross[3];               // scratch
+    HydroMatrices hydro;  // scratch
+    MatrixX cross[3];     // scratch
 };
 
 class GlobalAssembler {
@@ -48,9 +48,9 @@ public:
     FrequencySystem workspace() const;
 
     // Eq. 5.1-5.4 at omega: the constant part plus every force model's terms at omega (the hydrodynamic
-    // matrices, eq. 3.1-3.5, and the active forces, eq. 2.6); then eq. 6.1 into ws.total, and the term magnitudes into ws.termMagnitude. A coefficient
-    // that is not finite (an input that overflows, such as a frequency of 1e300 rad/s squared) is an InputError
-    // naming the input that caused it.
+    // matrices, eq. 3.1-3.5, and the active forces, eq. 2.6); then eq. 6.1 into ws.total, and the term magnitudes into
+    // ws.termMagnitude. A coefficient that is not finite (an input that overflows, such as a frequency of 1e300 rad/s
+    // squared) is an InputError naming the input that caused it.
     void assemble(double omega, FrequencySystem& ws) const;
     // The reactive orders alone (ws.reactive), without the active forces: for the natural frequencies, where
     // omega is not a wave frequency of the run.
@@ -69,8 +69,8 @@ private:
     std::string rowLabel(Eigen::Index row) const;
     const CaseModel& model_;
     GlobalLayout layout_;
-    std::vector<MatrixX> constant_;                       // [v], global
-    std::vector<MatrixX> constantMagnitude_;              // [v], global: sum of |K_v| over the constant terms
+    std::vector<MatrixX> constant_;           // [v], global
+    std::vector<MatrixX> constantMagnitude_;  // [v], global: sum of |K_v| over the constant terms
     std::vector<std::unique_ptr<ForceModel>> models_;
 };
 

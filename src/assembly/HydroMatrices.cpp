@@ -96,8 +96,10 @@ void hydroMatrices(const HydroDatabase& db, const std::vector<Eigen::Index>& ind
 void hydroCross(const HydroDatabase& owner, const HydroCrossBlock& block, const std::vector<Eigen::Index>& rows,
                 const std::vector<Eigen::Index>& cols, double omega, MatrixX out[3]) {
     const RadiationBracket r = radiationBracket(owner, block.addedMassZero, omega);
-    if (block.stiffness.size() > 0) blend(block.stiffness, block.stiffness, 0.0, rows, cols, out[0]);
-    else out[0] = MatrixX::Zero(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(cols.size()));
+    if (block.stiffness.size() > 0)
+        blend(block.stiffness, block.stiffness, 0.0, rows, cols, out[0]);
+    else
+        out[0] = MatrixX::Zero(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(cols.size()));
     radiation(block.addedMass, block.damping, block.addedMassZero, r, rows, cols, out[2], out[1]);
 }
 

@@ -15,7 +15,8 @@ MatrixX momentumMatrix(const Body& body) {
     MatrixX out(n, n);
     for (Eigen::Index i = 0; i < n; ++i)
         for (Eigen::Index j = 0; j < n; ++j)
-            out(i, j) = full(dofIndex(body.dofs[static_cast<std::size_t>(i)]), dofIndex(body.dofs[static_cast<std::size_t>(j)]));
+            out(i, j) = full(dofIndex(body.dofs[static_cast<std::size_t>(i)]),
+                             dofIndex(body.dofs[static_cast<std::size_t>(j)]));
     return out;
 }
 

@@ -12,7 +12,7 @@ struct UserForceSums {
         std::size_t linkedBody;
         std::vector<MatrixX> orders;  // [v]: nDof x nDof(linked), eq. 2.8
     };
-    std::vector<Cross> cross;         // one per linked body
+    std::vector<Cross> cross;  // one per linked body
 };
 
 // Eq. 2.7 and 2.8, for orders 0..maxOrder (orders that no force gives are zero matrices).

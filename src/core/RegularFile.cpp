@@ -1,11 +1,12 @@
 #include "core/RegularFile.hpp"
 
-#include <cerrno>
-#include <cstring>
 #include <fcntl.h>
-#include <iterator>
 #include <sys/stat.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <iterator>
 
 #include "core/Text.hpp"
 
@@ -96,7 +97,8 @@ std::filesystem::path caseRootOf(const std::filesystem::path& caseDir) {
 void checkInsideCaseFile(const std::filesystem::path& caseRoot, const std::filesystem::path& caseDir,
                          const std::string& relativePath, const SourceLocation& where) {
     namespace fs = std::filesystem;
-    const std::string advice = ", outside the case: oFreq reads only files inside the case (copy the file into the case)";
+    const std::string advice =
+        ", outside the case: oFreq reads only files inside the case (copy the file into the case)";
     std::error_code ec;
     // The first link on the way that leads out is what the user must replace: name it and where it points.
     fs::path p = caseDir;

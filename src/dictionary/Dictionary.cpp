@@ -8,8 +8,13 @@
 namespace ofreq::dict {
 
 Entry::Entry(const Entry& other)
-    : keyword_(other.keyword_), file_(other.file_), firstLine_(other.firstLine_), lastLine_(other.lastLine_),
-      path_(other.path_), inherited_(other.inherited_), tokens_(other.tokens_),
+    : keyword_(other.keyword_),
+      file_(other.file_),
+      firstLine_(other.firstLine_),
+      lastLine_(other.lastLine_),
+      path_(other.path_),
+      inherited_(other.inherited_),
+      tokens_(other.tokens_),
       dict_(other.dict_ ? std::make_unique<Dictionary>(*other.dict_) : nullptr) {}
 
 Entry::~Entry() = default;
@@ -18,7 +23,10 @@ const Dictionary& Entry::dict() const {
     if (!dict_) {
         std::string shown;
         for (const Token& t : tokens_) {
-            if (shown.size() > 40) { shown += " ..."; break; }
+            if (shown.size() > 40) {
+                shown += " ...";
+                break;
+            }
             const bool tight = t.isPunct(')') || (!shown.empty() && shown.back() == '(');
             if (!shown.empty() && !tight) shown += ' ';
             shown += t.kind == Token::Kind::String ? "\"" + printable(t.text) + "\"" : printable(t.text);
@@ -32,7 +40,9 @@ SourceLocation Entry::location() const {
     return {file_ ? file_->displayName : std::string(), firstLine_, lastLine_, path_};
 }
 
-void Entry::setDict(std::unique_ptr<Dictionary> d) { dict_ = std::move(d); }
+void Entry::setDict(std::unique_ptr<Dictionary> d) {
+    dict_ = std::move(d);
+}
 
 void Entry::rescope(const std::string& parentPath) {
     path_ = parentPath.empty() ? keyword_ : parentPath + "/" + keyword_;
@@ -99,7 +109,9 @@ const Entry& Dictionary::lookup(std::string_view keyword) const {
                                 (path_.empty() ? std::string("(top level)") : quotePath(path_)));
 }
 
-const Dictionary& Dictionary::subDict(std::string_view keyword) const { return lookup(keyword).dict(); }
+const Dictionary& Dictionary::subDict(std::string_view keyword) const {
+    return lookup(keyword).dict();
+}
 
 namespace {
 template <class List>
@@ -108,7 +120,10 @@ void allowOnlyImpl(const Dictionary& d, const List& allowed) {
         if (e.keyword() == "FoamFile") continue;
         bool ok = false;
         for (const auto& a : allowed)
-            if (e.keyword() == a) { ok = true; break; }
+            if (e.keyword() == a) {
+                ok = true;
+                break;
+            }
         if (ok) continue;
         std::string list;
         for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
@@ -118,8 +133,12 @@ void allowOnlyImpl(const Dictionary& d, const List& allowed) {
 }
 }  // namespace
 
-void Dictionary::allowOnly(std::initializer_list<std::string_view> allowed) const { allowOnlyImpl(*this, allowed); }
-void Dictionary::allowOnly(const std::vector<std::string>& allowed) const { allowOnlyImpl(*this, allowed); }
+void Dictionary::allowOnly(std::initializer_list<std::string_view> allowed) const {
+    allowOnlyImpl(*this, allowed);
+}
+void Dictionary::allowOnly(const std::vector<std::string>& allowed) const {
+    allowOnlyImpl(*this, allowed);
+}
 
 const Dictionary* Dictionary::header() const {
     const Entry* e = find("FoamFile");

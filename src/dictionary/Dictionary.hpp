@@ -18,7 +18,10 @@ class Dictionary;
 class Entry {
 public:
     Entry(std::string keyword, const SourceFile* file, int firstLine, std::string path)
-        : keyword_(std::move(keyword)), file_(file), firstLine_(firstLine), lastLine_(firstLine),
+        : keyword_(std::move(keyword)),
+          file_(file),
+          firstLine_(firstLine),
+          lastLine_(firstLine),
           path_(std::move(path)) {}
     Entry(const Entry& other);
     Entry& operator=(const Entry&) = delete;
@@ -58,7 +61,10 @@ private:
 class Dictionary {
 public:
     Dictionary(std::string path, const SourceFile* file, int firstLine, std::shared_ptr<SourceSet> sources)
-        : path_(std::move(path)), file_(file), firstLine_(firstLine), lastLine_(firstLine),
+        : path_(std::move(path)),
+          file_(file),
+          firstLine_(firstLine),
+          lastLine_(firstLine),
           sources_(std::move(sources)) {}
 
     const std::string& path() const { return path_; }

@@ -8,22 +8,31 @@
 
 namespace ofreq::dict {
 
-std::string printable(std::string_view text) { return quoteInput(text); }
+std::string printable(std::string_view text) {
+    return quoteInput(text);
+}
 
 std::string Token::describe() const {
     switch (kind) {
-        case Kind::End: return "the end of the value";
-        case Kind::String: return "the string \"" + printable(text) + "\"";
-        case Kind::Punct: return "'" + std::string(text) + "'";
-        case Kind::Number: return printable(text);
-        case Kind::Word: return "'" + printable(text) + "'";
-        case Kind::Invalid: return "'" + printable(text) + "'";
+        case Kind::End:
+            return "the end of the value";
+        case Kind::String:
+            return "the string \"" + printable(text) + "\"";
+        case Kind::Punct:
+            return "'" + std::string(text) + "'";
+        case Kind::Number:
+            return printable(text);
+        case Kind::Word:
+            return "'" + printable(text) + "'";
+        case Kind::Invalid:
+            return "'" + printable(text) + "'";
     }
     return printable(text);
 }
 
 std::string Token::invalidMessage() const {
-    if (text.size() >= 2 && text.compare(0, 2, "/*") == 0) return "found a /* comment that is never closed, expected */";
+    if (text.size() >= 2 && text.compare(0, 2, "/*") == 0)
+        return "found a /* comment that is never closed, expected */";
     if (!text.empty() && text[0] == '"') return "found a string that is not closed on its line, expected '\"'";
     if (text.size() == 1 && (static_cast<unsigned char>(text[0]) < 0x20 || text[0] == 0x7f))
         return "found the control character " + printable(text) + ", expected text";
@@ -32,9 +41,15 @@ std::string Token::invalidMessage() const {
 
 namespace {
 
-bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
-bool isPunctChar(char c) { return c == '(' || c == ')' || c == '{' || c == '}' || c == ';'; }
-bool isDigit(char c) { return c >= '0' && c <= '9'; }
+bool isSpace(char c) {
+    return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v';
+}
+bool isPunctChar(char c) {
+    return c == '(' || c == ')' || c == '{' || c == '}' || c == ';';
+}
+bool isDigit(char c) {
+    return c >= '0' && c <= '9';
+}
 
 bool isControl(char c) {
     const auto u = static_cast<unsigned char>(c);
@@ -79,8 +94,14 @@ Token Lexer::next() {
     if (ended_) return make(Token::Kind::End, n, n, line_);
     while (i < n) {
         const char c = s[i];
-        if (lineEnd(i)) { skipLineEnd(); continue; }
-        if (isSpace(c)) { ++i; continue; }
+        if (lineEnd(i)) {
+            skipLineEnd();
+            continue;
+        }
+        if (isSpace(c)) {
+            ++i;
+            continue;
+        }
         if (c == '/' && i + 1 < n && s[i + 1] == '/') {
             while (i < n && !lineEnd(i)) ++i;
             continue;
@@ -91,9 +112,15 @@ Token Lexer::next() {
             i += 2;
             bool closed = false;
             while (i < n) {
-                if (s[i] == '*' && i + 1 < n && s[i + 1] == '/') { i += 2; closed = true; break; }
-                if (lineEnd(i)) skipLineEnd();
-                else ++i;
+                if (s[i] == '*' && i + 1 < n && s[i + 1] == '/') {
+                    i += 2;
+                    closed = true;
+                    break;
+                }
+                if (lineEnd(i))
+                    skipLineEnd();
+                else
+                    ++i;
             }
             if (!closed) return invalid(from, from + 2, start);
             continue;
@@ -118,9 +145,9 @@ Token Lexer::next() {
                !(s[i] == '/' && i + 1 < n && (s[i + 1] == '/' || s[i + 1] == '*')))
             ++i;
         Token t = make(Token::Kind::Word, start, i, line_);
-        const bool numeric = isDigit(c) || ((c == '-' || c == '+' || c == '.') && t.text.size() > 1 &&
-                                            (isDigit(t.text[1]) || (t.text[1] == '.' && t.text.size() > 2 &&
-                                                                    isDigit(t.text[2]))));
+        const bool numeric =
+            isDigit(c) || ((c == '-' || c == '+' || c == '.') && t.text.size() > 1 &&
+                           (isDigit(t.text[1]) || (t.text[1] == '.' && t.text.size() > 2 && isDigit(t.text[2]))));
         if (numeric) {
             t.kind = Token::Kind::Number;
             if (!convert_) return t;

@@ -68,8 +68,8 @@ private:
         std::size_t tokensToSemicolon() const {
             Lexer probe = lexer.counter();
             std::size_t n = 0;
-            for (Token t = ahead; t.kind != Token::Kind::End && t.kind != Token::Kind::Invalid &&
-                                  !t.isPunct(';') && !t.isPunct('{') && !t.isPunct('}');
+            for (Token t = ahead; t.kind != Token::Kind::End && t.kind != Token::Kind::Invalid && !t.isPunct(';') &&
+                                  !t.isPunct('{') && !t.isPunct('}');
                  t = probe.next())
                 ++n;
             return n;
@@ -186,7 +186,10 @@ private:
             const Entry* e = (*it)->find(parts[0]);
             if (!e) continue;
             for (std::size_t k = 1; k < parts.size(); ++k) {
-                if (!e->isDict()) { e = nullptr; break; }
+                if (!e->isDict()) {
+                    e = nullptr;
+                    break;
+                }
                 e = e->dict().find(parts[k]);
                 if (!e) break;
             }
@@ -206,8 +209,9 @@ private:
             if (t.kind == Token::Kind::Invalid) fail(t, d.path(), t.invalidMessage());
             if (t.kind == Token::Kind::End) {
                 if (closing)
-                    fail(t, d.path(), "found the end of the file, expected '}' to close the dictionary opened at line " +
-                                          std::to_string(openLine));
+                    fail(t, d.path(),
+                         "found the end of the file, expected '}' to close the dictionary opened at line " +
+                             std::to_string(openLine));
                 d.setLastLine(t.line);
                 break;
             }
@@ -221,7 +225,10 @@ private:
                 directive(d, f, t, nesting);
                 continue;
             }
-            if (t.text.front() == '$') { mergeMacro(d, f, t); continue; }
+            if (t.text.front() == '$') {
+                mergeMacro(d, f, t);
+                continue;
+            }
             if (t.text.size() > maxKeywordChars)
                 fail(t, d.path(),
                      "found the keyword '" + quoteInput(t.text) + "', expected a keyword of at most " +
@@ -367,11 +374,12 @@ private:
         const Token& name = f.next();
         if (name.kind == Token::Kind::Invalid) fail(name, d.path(), name.invalidMessage());
         if (name.kind != Token::Kind::String)
-            fail(name, d.path(), "found " + name.describe() + ", expected a quoted file name after " +
-                                     std::string(t.text));
+            fail(name, d.path(),
+                 "found " + name.describe() + ", expected a quoted file name after " + std::string(t.text));
         if (f.depth >= maxIncludeDepth)
-            fail(t, d.path(), "found #include nested deeper than " + std::to_string(maxIncludeDepth) +
-                                  " files, expected no include cycle");
+            fail(t, d.path(),
+                 "found #include nested deeper than " + std::to_string(maxIncludeDepth) +
+                     " files, expected no include cycle");
         if (++includes_ > maxIncludes)
             fail(t, d.path(),
                  "found more than " + std::to_string(maxIncludes) +
@@ -431,8 +439,8 @@ Dictionary parseFile(const fs::path& caseDir, const std::string& relativePath, c
         return d;
     } catch (const std::bad_alloc&) {
         // What was built is freed by now, so that the message can be made.
-        throw InputError({relativePath, 0, 0, ""}, "out of memory while reading " + quoteInput(relativePath) +
-                                                       " (with its #includes)");
+        throw InputError({relativePath, 0, 0, ""},
+                         "out of memory while reading " + quoteInput(relativePath) + " (with its #includes)");
     }
 }
 

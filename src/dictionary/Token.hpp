@@ -1,9 +1,9 @@
 #pragma once
 // Tokens of an OpenFOAM-style dictionary file, and the files they point into.
+#include <deque>
 #include <memory>
 #include <string>
 #include <string_view>
-#include <deque>
 
 namespace ofreq::dict {
 
@@ -18,8 +18,8 @@ struct SourceFile {
 class SourceSet {
 public:
     const SourceFile& add(std::string displayName, std::string path, std::string content) {
-        files_.push_back(std::make_unique<SourceFile>(SourceFile{std::move(displayName), std::move(path),
-                                                                 std::move(content)}));
+        files_.push_back(
+            std::make_unique<SourceFile>(SourceFile{std::move(displayName), std::move(path), std::move(content)}));
         return *files_.back();
     }
 
@@ -35,10 +35,10 @@ struct Token {
     // control character); the parser reports it with the keyword path where it stands.
     enum class Kind : unsigned char { Word, String, Number, Punct, End, Invalid };
     Kind kind = Kind::End;
-    bool outOfRange = false;      // a Number whose magnitude does not fit a double
+    bool outOfRange = false;  // a Number whose magnitude does not fit a double
     int line = 0;
-    double number = 0.0;          // the value of a Number
-    std::string_view text;        // the characters as written (a String without its quotes)
+    double number = 0.0;    // the value of a Number
+    std::string_view text;  // the characters as written (a String without its quotes)
     const SourceFile* file = nullptr;
 
     bool isPunct(char c) const { return kind == Kind::Punct && text.size() == 1 && text[0] == c; }

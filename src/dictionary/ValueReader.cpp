@@ -35,9 +35,9 @@ std::string ValueReader::pathOf(const Token& at) const {
 
 void ValueReader::fail(const Token& at, const std::string& message) const {
     const int line = at.line > 0 ? at.line : entry_.firstLine();
-    throw InputError({at.file ? at.file->displayName : (entry_.file() ? entry_.file()->displayName : ""), line, line,
-                      pathOf(at)},
-                     message);
+    throw InputError(
+        {at.file ? at.file->displayName : (entry_.file() ? entry_.file()->displayName : ""), line, line, pathOf(at)},
+        message);
 }
 
 void ValueReader::failFound(const Token& at, std::string_view expected) const {
@@ -62,8 +62,9 @@ double ValueReader::number(std::string_view expected) {
         }
         failFound(t, expected);
     }
-    if (t.outOfRange) fail(t, "found " + std::string(t.text) + ", which is out of the range of a double; expected " +
-                                  std::string(expected));
+    if (t.outOfRange)
+        fail(t, "found " + std::string(t.text) + ", which is out of the range of a double; expected " +
+                    std::string(expected));
     take();
     return t.number;
 }
@@ -244,7 +245,10 @@ void readMatrixInto(ValueReader& r, Eigen::Ref<MatrixX> m, std::string_view what
     double row[64];
     std::vector<double> big;
     double* buf = row;
-    if (m.cols() > 64) { big.resize(static_cast<std::size_t>(m.cols())); buf = big.data(); }
+    if (m.cols() > 64) {
+        big.resize(static_cast<std::size_t>(m.cols()));
+        buf = big.data();
+    }
     for (Eigen::Index i = 0; i < m.rows(); ++i) {
         readNumbersInto(r, buf, static_cast<std::size_t>(m.cols()), "a matrix row");
         for (Eigen::Index j = 0; j < m.cols(); ++j) m(i, j) = buf[j];

@@ -24,9 +24,9 @@ public:
     double number(std::string_view expected = "a number");
     std::string_view word(std::string_view expected = "a word");
     std::string text(std::string_view expected = "a word or a quoted string");  // word or string
-    Complex complex();                                  // (re im)
-    void open(std::string_view what);                   // '('
-    bool closeIfNext();                                 // consumes ')' when it is next
+    Complex complex();                                                          // (re im)
+    void open(std::string_view what);                                           // '('
+    bool closeIfNext();                                                         // consumes ')' when it is next
     // Number of items (numbers, words or whole sub-lists) from here to the ')' that closes the current list.
     std::size_t countItems() const;
     // An error unless every token was read; hints at a missing ';' when the extra tokens start a new line.
@@ -46,8 +46,8 @@ private:
 
 // Whole-entry readers. Each reads the entire value and calls finish().
 double readNumber(const Entry& e);
-double readPositive(const Entry& e, std::string_view what);          // > 0
-double readNonNegative(const Entry& e, std::string_view what);       // >= 0
+double readPositive(const Entry& e, std::string_view what);     // > 0
+double readNonNegative(const Entry& e, std::string_view what);  // >= 0
 std::string readWord(const Entry& e);
 std::vector<double> readNumberList(const Entry& e);
 std::vector<std::string> readWordList(const Entry& e);

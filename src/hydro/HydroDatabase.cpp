@@ -25,7 +25,8 @@ std::vector<double> readIncreasing(const dict::Entry& e, const char* what) {
         v.push_back(x);
     }
     r.finish();
-    if (v.empty()) throw InputError(e.location(), std::string("found an empty list, expected at least one of the ") + what);
+    if (v.empty())
+        throw InputError(e.location(), std::string("found an empty list, expected at least one of the ") + what);
     return v;
 }
 

@@ -22,7 +22,9 @@ ImportedBody rigidBodyFromMassMatrix(const Matrix6& m, const Vector3& referenceP
     b.referencePoint = referencePoint;
     const double mass = m(0, 0);
     const double tol = 1e-6 * m.cwiseAbs().maxCoeff();
-    if (!(mass > 0)) throw std::runtime_error(what + ": the mass matrix has M11 = " + formatNumber(mass, 10) + ", expected a positive mass");
+    if (!(mass > 0))
+        throw std::runtime_error(what + ": the mass matrix has M11 = " + formatNumber(mass, 10) +
+                                 ", expected a positive mass");
     // Translational block m I.
     if ((m.topLeftCorner<3, 3>() - mass * Matrix3::Identity()).cwiseAbs().maxCoeff() > tol)
         throw std::runtime_error(what + ": the translational block of the mass matrix is not m I");
@@ -41,7 +43,9 @@ ImportedBody rigidBodyFromMassMatrix(const Matrix6& m, const Vector3& referenceP
 
 namespace {
 
-void num(std::string& s, double x) { appendNumber(s, x, 17); }
+void num(std::string& s, double x) {
+    appendNumber(s, x, 17);
+}
 
 void matrixText(std::string& s, const MatrixX& m, const char* indent) {
     appendListOfLists(s, m.rows(), m.cols(), indent,
@@ -247,7 +251,8 @@ std::string forcesText(const std::vector<ImportedForce>& forces, const std::stri
 
 std::string starterControlDictText(const std::string& header) {
     std::string s = foamHeader("dictionary", "system", "controlDict");
-    s += "// " + header + "\n"
+    s += "// " + header +
+         "\n"
          "// A starter written by the importer because the case had none (an importer never overwrites it).\n"
          "// `database` takes the frequencies and directions of constant/hydroData (docs/case-format.md).\n\n"
          "application     oFreq;\n"

@@ -16,9 +16,9 @@ namespace ofreq::import {
 
 // dofs empty: all six; a subset writes only the inertia it uses.
 struct ImportedBody : RigidBody {
-    std::string hydroBody;                   // empty: none
-    std::vector<std::string> forces;         // reactive forces of ImportedCase::forces
-    std::string comment;                     // where the numbers came from
+    std::string hydroBody;            // empty: none
+    std::vector<std::string> forces;  // reactive forces of ImportedCase::forces
+    std::string comment;              // where the numbers came from
 };
 
 // A user reactive force with full matrices in the owning body's DOF order.

@@ -57,7 +57,9 @@ std::vector<std::string_view> splitFields(std::string_view l) {
     return out;
 }
 
-std::vector<std::string_view> TextFile::fields(std::size_t i) const { return splitFields(lines_[i]); }
+std::vector<std::string_view> TextFile::fields(std::size_t i) const {
+    return splitFields(lines_[i]);
+}
 
 double TextFile::finiteField(std::size_t i, std::string_view field, std::size_t k, const std::string& what) const {
     double v = 0;
@@ -80,7 +82,8 @@ bool TextFile::numbers(std::size_t i, std::vector<double>& out) const {
 std::vector<double> TextFile::requireNumbers(std::size_t i, std::size_t expected, const std::string& what) const {
     const auto fs = fields(i);
     if (expected > 0 && fs.size() != expected)
-        fail(i, "found " + std::to_string(fs.size()) + " fields, expected " + std::to_string(expected) + " (" + what + ")");
+        fail(i, "found " + std::to_string(fs.size()) + " fields, expected " + std::to_string(expected) + " (" + what +
+                    ")");
     std::vector<double> out;
     out.reserve(fs.size());
     for (std::size_t k = 0; k < fs.size(); ++k) out.push_back(finiteField(i, fs[k], k, what));

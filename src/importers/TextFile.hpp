@@ -1,7 +1,8 @@
 #pragma once
 // A text file of numbers, as BEM codes write them (WAMIT .1/.3/.hst, NEMOH .tec/.dat, AQWA listings):
-// read whole, split into lines (splitLines: byte-order mark skipped, LF, CRLF or CR) and whitespace-separated fields, numbers parsed with std::from_chars
-// (Fortran's 1.0D+03 exponents too). Errors name the file (relative to where the user pointed) and the line.
+// read whole, split into lines (splitLines: byte-order mark skipped, LF, CRLF or CR) and whitespace-separated fields,
+// numbers parsed with std::from_chars (Fortran's 1.0D+03 exponents too). Errors name the file (relative to where the
+// user pointed) and the line.
 #include <filesystem>
 #include <string>
 #include <string_view>

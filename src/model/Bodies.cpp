@@ -78,7 +78,8 @@ Matrix3 readInertia(const dict::Entry& ie, const std::vector<Dof>& dofs, const s
 }  // namespace
 
 Body readBodyProperties(const dict::Dictionary& d, const std::string& name, std::vector<std::string>& notes) {
-    d.allowOnly({"mass", "inertia", "centreOfMass", "referencePoint", "dofs", "hydroBody", "forces", "crossBodyForces"});
+    d.allowOnly(
+        {"mass", "inertia", "centreOfMass", "referencePoint", "dofs", "hydroBody", "forces", "crossBodyForces"});
     Body b;
     b.name = name;
     b.mass = dict::readPositive(d.lookup("mass"), "mass in kg");

@@ -118,8 +118,10 @@ std::vector<double> databaseGrid(const std::vector<HydroDatabase>& hydro, const 
                                  const char* unit, std::vector<double> HydroDatabase::*grid) {
     const std::string keyword = std::string(what) + " database";
     if (hydro.empty())
-        throw InputError(at, "found " + keyword + ", but no body of the case has a hydroBody database; expected a list "
-                             "of " + what + " or a body with hydroBody");
+        throw InputError(at, "found " + keyword +
+                                 ", but no body of the case has a hydroBody database; expected a list "
+                                 "of " +
+                                 what + " or a body with hydroBody");
     const HydroDatabase& first = hydro.front();
     const std::vector<double>& g = first.*grid;
     for (std::size_t k = 1; k < hydro.size(); ++k) {

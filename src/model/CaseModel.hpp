@@ -26,7 +26,7 @@ struct OrderMatrix {
 struct ActiveUserForce {
     std::string name;
     std::vector<double> frequencies;
-    MatrixXc values;  // nDof x max(1, frequencies.size())
+    MatrixXc values;       // nDof x max(1, frequencies.size())
     SourceLocation where;  // the force's definition in constant/forces, for messages
 };
 
@@ -48,7 +48,7 @@ struct Body : RigidBody {
     std::vector<ActiveUserForce> activeForces;
     std::vector<ReactiveUserForce> reactiveForces;
     std::vector<CrossBodyUserForce> crossBodyForces;
-    int hydro = -1;                   // index into CaseModel::hydro, or -1
+    int hydro = -1;                        // index into CaseModel::hydro, or -1
     std::vector<Eigen::Index> hydroIndex;  // for each body DOF, its row in the database
     // Where the inputs of the momentum matrix were read, for messages about coefficients that overflow.
     SourceLocation where, massAt, centreOfMassAt, referencePointAt;
@@ -66,9 +66,9 @@ struct CaseModel {
     std::vector<Body> bodies;
     std::vector<HydroDatabase> hydro;
     std::vector<HydroCrossLink> hydroLinks;
-    std::vector<std::string> notes;     // what was read and every default taken, for the log
+    std::vector<std::string> notes;  // what was read and every default taken, for the log
     std::vector<std::string> warnings;
-    int maxOrder = 2;                   // highest derivative order present (at least 2: the mass)
+    int maxOrder = 2;  // highest derivative order present (at least 2: the mass)
     // Body name -> index, filled by readCase so that finding a body by name is O(1) (a model built by hand
     // may leave it empty: findBody then searches).
     std::unordered_map<std::string, std::size_t> bodyIndex;

@@ -17,8 +17,8 @@ bool isDatabaseWord(const dict::Entry& e) {
 }
 
 // An error at the second of two equal values (sorting keeps this O(n log n) for long frequency lists).
-void rejectDuplicates(const dict::ValueReader& r, const std::vector<double>& v, const std::vector<const dict::Token*>& at,
-                      const char* what) {
+void rejectDuplicates(const dict::ValueReader& r, const std::vector<double>& v,
+                      const std::vector<const dict::Token*>& at, const char* what) {
     std::vector<std::size_t> order(v.size());
     for (std::size_t i = 0; i < v.size(); ++i) order[i] = i;
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });

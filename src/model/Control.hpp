@@ -20,8 +20,8 @@ struct Control {
     // once the databases are read (the vectors stay empty until then).
     bool frequenciesFromDatabase = false;
     bool directionsFromDatabase = false;
-    std::vector<Quantity> outputs;    // response quantities, in the order given
-    int writePrecision = 10;          // significant digits
+    std::vector<Quantity> outputs;  // response quantities, in the order given
+    int writePrecision = 10;        // significant digits
     // Where each name of `outputs` was read (file, line, outputs[i]), for messages about what it needs.
     std::vector<std::pair<std::string, SourceLocation>> outputsWhere;
 

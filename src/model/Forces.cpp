@@ -10,9 +10,12 @@ namespace ofreq {
 
 const char* forceTypeName(ForceDefinition::Type t) {
     switch (t) {
-        case ForceDefinition::Type::active: return "active";
-        case ForceDefinition::Type::reactive: return "reactive";
-        case ForceDefinition::Type::crossBody: return "crossBody";
+        case ForceDefinition::Type::active:
+            return "active";
+        case ForceDefinition::Type::reactive:
+            return "reactive";
+        case ForceDefinition::Type::crossBody:
+            return "crossBody";
     }
     return "?";
 }
@@ -46,8 +49,8 @@ std::string dofList(const std::vector<Dof>& dofs) {
 Eigen::Index bodyDof(const dict::Entry& e, const std::string& name, const Body& body) {
     const auto dof = parseDof(name);
     if (!dof)
-        throw InputError(e.location(), "found the unknown DOF '" + name +
-                                           "', expected surge, sway, heave, roll, pitch or yaw");
+        throw InputError(e.location(),
+                         "found the unknown DOF '" + name + "', expected surge, sway, heave, roll, pitch or yaw");
     const int k = findDof(body.dofs, *dof);
     if (k < 0)
         throw InputError(e.location(), "found the DOF " + name + ", but body " + body.name + " has only the DOFs " +
@@ -63,7 +66,8 @@ std::vector<ForceDefinition> readForceDefinitions(const dict::Dictionary& forces
     for (const dict::Entry& e : forces.entries()) {
         if (e.keyword() == "FoamFile") continue;
         if (!e.isDict())
-            throw InputError(e.location(), "found a value, expected the force " + e.keyword() + " as a sub-dictionary { type ...; }");
+            throw InputError(e.location(),
+                             "found a value, expected the force " + e.keyword() + " as a sub-dictionary { type ...; }");
         const dict::Dictionary& d = e.dict();
         ForceDefinition f;
         f.name = e.keyword();
@@ -84,16 +88,19 @@ std::vector<ForceDefinition> readForceDefinitions(const dict::Dictionary& forces
                     throw InputError(o.location(), "found the unknown keyword " + o.keyword() +
                                                        ", expected type, order<N> (N = 0 to 99), stiffness, "
                                                        "damping or mass");
-                if (order >= static_cast<int>(byOrder.size())) byOrder.resize(static_cast<std::size_t>(order) + 1, nullptr);
+                if (order >= static_cast<int>(byOrder.size()))
+                    byOrder.resize(static_cast<std::size_t>(order) + 1, nullptr);
                 if (const dict::Entry* prev = byOrder[static_cast<std::size_t>(order)])
                     throw InputError(o.location(), "found order " + std::to_string(order) + " given twice (as " +
-                                                       prev->keyword() + " at line " + std::to_string(prev->firstLine()) +
-                                                       " and as " + o.keyword() + "), expected each order once");
+                                                       prev->keyword() + " at line " +
+                                                       std::to_string(prev->firstLine()) + " and as " + o.keyword() +
+                                                       "), expected each order once");
                 byOrder[static_cast<std::size_t>(order)] = &o;
             }
             if (byOrder.empty())
-                throw InputError(d.location(), "found no coefficients, expected at least one of order<N>, stiffness, "
-                                               "damping, mass");
+                throw InputError(d.location(),
+                                 "found no coefficients, expected at least one of order<N>, stiffness, "
+                                 "damping, mass");
         } else {
             throw InputError(typeEntry.location(), "found type " + type + ", expected active, reactive or crossBody");
         }
@@ -119,7 +126,8 @@ ActiveUserForce resolveActive(const ForceDefinition& f, const Body& body, const 
             a.frequencies.push_back(w);
         }
         r.finish();
-        if (a.frequencies.empty()) throw InputError(fe->location(), "found an empty table, expected at least one frequency");
+        if (a.frequencies.empty())
+            throw InputError(fe->location(), "found an empty table, expected at least one frequency");
         for (double w : runFrequencies)
             if (!bracket(a.frequencies, w)) {
                 throw InputError(fe->location(),

@@ -13,7 +13,8 @@ MatrixXc reactiveForce(const std::vector<OrderMatrix>& orders, double omega, con
     return f;
 }
 
-BodyForces bodyForces(const CaseModel& model, const GlobalLayout& layout, std::size_t b, double omega, const MatrixXc& x) {
+BodyForces bodyForces(const CaseModel& model, const GlobalLayout& layout, std::size_t b, double omega,
+                      const MatrixXc& x) {
     const Eigen::Index nd = x.cols();
     auto motion = [&](std::size_t k) {
         return MatrixXc(x.middleRows(layout.offset[k], static_cast<Eigen::Index>(model.bodies[k].dofs.size())));
@@ -26,9 +27,11 @@ BodyForces bodyForces(const CaseModel& model, const GlobalLayout& layout, std::s
     VectorXc active(n);
     sumUserActive(body, omega, active);
     f.userActive = active.replicate(1, nd);
-    for (const ReactiveUserForce& r : body.reactiveForces) f.userReactive.push_back({r.name, "", reactiveForce(r.orders, omega, xb)});
+    for (const ReactiveUserForce& r : body.reactiveForces)
+        f.userReactive.push_back({r.name, "", reactiveForce(r.orders, omega, xb)});
     for (const CrossBodyUserForce& c : body.crossBodyForces)
-        f.crossBody.push_back({c.name, model.bodies[c.linkedBody].name, reactiveForce(c.orders, omega, motion(c.linkedBody))});
+        f.crossBody.push_back(
+            {c.name, model.bodies[c.linkedBody].name, reactiveForce(c.orders, omega, motion(c.linkedBody))});
     f.excitation = MatrixXc::Zero(n, nd);
     f.radiation = MatrixXc::Zero(n, nd);
     f.hydrostatic = MatrixXc::Zero(n, nd);
@@ -42,7 +45,8 @@ BodyForces bodyForces(const CaseModel& model, const GlobalLayout& layout, std::s
         MatrixX cross[3];
         for (const HydroCrossLink& link : model.hydroLinks) {
             if (link.owner != b) continue;
-            hydroCross(db, db.crossBody[link.block], body.hydroIndex, model.bodies[link.linked].hydroIndex, omega, cross);
+            hydroCross(db, db.crossBody[link.block], body.hydroIndex, model.bodies[link.linked].hydroIndex, omega,
+                       cross);
             const MatrixXc xl = motion(link.linked);
             f.hydrostatic -= cross[0].cast<Complex>() * xl;
             f.radiation -= (iw * cross[1].cast<Complex>() - omega * omega * cross[2].cast<Complex>()) * xl;

@@ -16,14 +16,14 @@ struct NamedForce {
 };
 
 struct BodyForces {
-    MatrixXc userActive;                 // eq. 2.6
+    MatrixXc userActive;                   // eq. 2.6
     std::vector<NamedForce> userReactive;  // per named reactive force, eq. 2.3
     std::vector<NamedForce> crossBody;     // per named cross-body force and linked body, eq. 2.5
-    MatrixXc excitation;                 // eq. 3.1
-    MatrixXc radiation;                  // -(i omega B - omega^2 A) X, with the hydrodynamic cross-body terms
-    MatrixXc hydrostatic;                // -C X, with the hydrodynamic cross-body stiffness
-    MatrixXc inertial;                   // omega^2 M X
-    MatrixXc sum;                        // all of the above: zero to round-off
+    MatrixXc excitation;                   // eq. 3.1
+    MatrixXc radiation;                    // -(i omega B - omega^2 A) X, with the hydrodynamic cross-body terms
+    MatrixXc hydrostatic;                  // -C X, with the hydrodynamic cross-body stiffness
+    MatrixXc inertial;                     // omega^2 M X
+    MatrixXc sum;                          // all of the above: zero to round-off
 };
 
 // The force a reactive or cross-body coefficient set exerts on the motion x it multiplies:
@@ -31,6 +31,7 @@ struct BodyForces {
 MatrixXc reactiveForce(const std::vector<OrderMatrix>& orders, double omega, const MatrixXc& x);
 
 // The forces on body b at omega, given the global motion x (nGlobal x nDirections) that the solver found.
-BodyForces bodyForces(const CaseModel& model, const GlobalLayout& layout, std::size_t b, double omega, const MatrixXc& x);
+BodyForces bodyForces(const CaseModel& model, const GlobalLayout& layout, std::size_t b, double omega,
+                      const MatrixXc& x);
 
 }  // namespace ofreq

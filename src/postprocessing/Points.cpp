@@ -29,7 +29,8 @@ std::vector<BodyPoint> readPoints(const std::filesystem::path& caseDir, const Ca
         bp.position = dict::readVector3(p.lookup("position"));
         points.push_back(bp);
     }
-    if (points.empty()) throw InputError(d.location(), "found no points, expected at least one `name { body ...; position (x y z); }`");
+    if (points.empty())
+        throw InputError(d.location(), "found no points, expected at least one `name { body ...; position (x y z); }`");
     return points;
 }
 

@@ -10,8 +10,8 @@ namespace ofreq {
 
 struct BodyPoint {
     std::string name;
-    std::size_t body = 0;     // index into CaseModel::bodies
-    Vector3 position;         // global coordinates at rest, m
+    std::size_t body = 0;  // index into CaseModel::bodies
+    Vector3 position;      // global coordinates at rest, m
 };
 
 // constant/points: `name { body B; position (x y z); }` per point. InputError on an unknown body, a missing

@@ -34,18 +34,23 @@ PowerSettings readPower(const std::filesystem::path& caseDir, const CaseModel& m
         const dict::Dictionary& a = e.dict();
         a.allowOnly({"forces"});
         Absorber absorber{e.keyword(), dict::readWordList(a.lookup("forces"))};
-        if (absorber.forces.empty()) throw InputError(a.lookup("forces").location(), "found an empty list, expected the absorber's forces");
+        if (absorber.forces.empty())
+            throw InputError(a.lookup("forces").location(), "found an empty list, expected the absorber's forces");
         std::unordered_set<std::string_view> named;
         for (const std::string& f : absorber.forces) {
             if (!named.insert(f).second)
-                throw InputError(a.lookup("forces").location(), "found the force " + f +
-                                                                    " twice in the absorber, expected each force once");
+                throw InputError(a.lookup("forces").location(),
+                                 "found the force " + f + " twice in the absorber, expected each force once");
             if (active.count(f))
-                throw InputError(a.lookup("forces").location(), "found the active force " + f +
-                                                                    ", expected reactive or crossBody forces (an active force absorbs no power of its own)");
+                throw InputError(
+                    a.lookup("forces").location(),
+                    "found the active force " + f +
+                        ", expected reactive or crossBody forces (an active force absorbs no power of its own)");
             if (!absorbing.count(f))
-                throw InputError(a.lookup("forces").location(), "found the force " + f +
-                                                                    ", which no body uses; expected a reactive or crossBody force of constant/forces used by a body");
+                throw InputError(a.lookup("forces").location(),
+                                 "found the force " + f +
+                                     ", which no body uses; expected a reactive or crossBody force of constant/forces "
+                                     "used by a body");
         }
         s.absorbers.push_back(std::move(absorber));
     }
@@ -53,7 +58,8 @@ PowerSettings readPower(const std::filesystem::path& caseDir, const CaseModel& m
     return s;
 }
 
-VectorX absorbedPower(const CaseModel& model, const GlobalLayout& layout, const Absorber& a, double omega, const MatrixXc& x) {
+VectorX absorbedPower(const CaseModel& model, const GlobalLayout& layout, const Absorber& a, double omega,
+                      const MatrixXc& x) {
     VectorX p = VectorX::Zero(x.cols());
     auto inAbsorber = [&](const std::string& name) {
         return std::find(a.forces.begin(), a.forces.end(), name) != a.forces.end();
@@ -63,7 +69,8 @@ VectorX absorbedPower(const CaseModel& model, const GlobalLayout& layout, const 
     };
     // Only the absorber's own forces: -1/2 Re conj(V) . F, V = i omega X of the body the force acts on.
     auto add = [&](const MatrixXc& v, const MatrixXc& f) {
-        for (Eigen::Index j = 0; j < x.cols(); ++j) p(j) -= 0.5 * (v.col(j).conjugate().cwiseProduct(f.col(j))).sum().real();
+        for (Eigen::Index j = 0; j < x.cols(); ++j)
+            p(j) -= 0.5 * (v.col(j).conjugate().cwiseProduct(f.col(j))).sum().real();
     };
     for (std::size_t b = 0; b < model.bodies.size(); ++b) {
         const Body& body = model.bodies[b];
@@ -77,6 +84,8 @@ VectorX absorbedPower(const CaseModel& model, const GlobalLayout& layout, const 
     return p;
 }
 
-double energyFlux(const PowerSettings& s, double omega) { return s.rho * s.g * s.g / (4 * omega); }
+double energyFlux(const PowerSettings& s, double omega) {
+    return s.rho * s.g * s.g / (4 * omega);
+}
 
 }  // namespace ofreq

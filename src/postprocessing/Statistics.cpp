@@ -30,11 +30,13 @@ ResponseStatistics responseStatistics(const SpectralMoments& m, double duration)
     r.significantAmplitude = 2 * r.rms;
     r.significantDoubleAmplitude = 4 * r.rms;
     r.tz = m.m2 > 0 ? 2 * std::acos(-1.0) * std::sqrt(m.m0 / m.m2) : 0.0;
-    if (duration > 0 && r.tz > 0 && duration > r.tz) r.mostProbableMaximum = std::sqrt(2 * m.m0 * std::log(duration / r.tz));
+    if (duration > 0 && r.tz > 0 && duration > r.tz)
+        r.mostProbableMaximum = std::sqrt(2 * m.m0 * std::log(duration / r.tz));
     return r;
 }
 
-double responseSpectrum(const Eigen::Ref<const VectorXc>& perDirection, const std::vector<double>& weights, double waveSpectrum) {
+double responseSpectrum(const Eigen::Ref<const VectorXc>& perDirection, const std::vector<double>& weights,
+                        double waveSpectrum) {
     double sum = 0;
     for (std::size_t k = 0; k < weights.size(); ++k)
         sum += weights[k] * std::norm(perDirection(static_cast<Eigen::Index>(k)));

@@ -14,11 +14,11 @@ struct SpectralMoments {
 
 struct ResponseStatistics {
     SpectralMoments m;
-    double rms = 0;                        // sqrt(m0)
-    double significantAmplitude = 0;       // 2 sqrt(m0)
-    double significantDoubleAmplitude = 0; // 4 sqrt(m0)
-    double tz = 0;                         // 2 pi sqrt(m0 / m2), s (0 when m2 = 0)
-    double mostProbableMaximum = 0;        // sqrt(2 m0 ln(duration / Tz)); 0 without a duration or when duration <= Tz
+    double rms = 0;                         // sqrt(m0)
+    double significantAmplitude = 0;        // 2 sqrt(m0)
+    double significantDoubleAmplitude = 0;  // 4 sqrt(m0)
+    double tz = 0;                          // 2 pi sqrt(m0 / m2), s (0 when m2 = 0)
+    double mostProbableMaximum = 0;         // sqrt(2 m0 ln(duration / Tz)); 0 without a duration or when duration <= Tz
 };
 
 // The trapezoidal moments of a spectrum given at the frequencies `omega` (any order: sorted here).

@@ -7,7 +7,9 @@
 
 namespace ofreq {
 
-unsigned defaultThreads() { return std::max(1u, std::thread::hardware_concurrency()); }
+unsigned defaultThreads() {
+    return std::max(1u, std::thread::hardware_concurrency());
+}
 
 std::vector<Solution> solveFrequencies(const CaseModel& model, const GlobalAssembler& assembler, unsigned threads) {
     const std::vector<double>& omegas = model.control.frequencies;

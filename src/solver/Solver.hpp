@@ -22,7 +22,7 @@ struct SolverLimits {
 };
 
 struct Solution {
-    MatrixXc x;      // n x nDirections
+    MatrixXc x;        // n x nDirections
     double rcond = 0;  // estimate of the reciprocal 1-norm condition number of the scaled matrix
     // Largest normwise backward error over the directions, |A x - b| / (|A| |x| + |b|) in the infinity norm:
     // round-off level (~1e-16) when the solve is sound.

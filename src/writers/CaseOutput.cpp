@@ -56,8 +56,7 @@ bool realFolder(const fs::path& p) {
 // A response quantity's name as oFreq writes it: motion, velocity, acceleration, derivative<N>.
 bool quantityFolderName(const std::string& n) {
     if (n == "motion" || n == "velocity" || n == "acceleration") return true;
-    return n.size() > 10 && n.rfind("derivative", 0) == 0 &&
-           n.find_first_not_of("0123456789", 10) == std::string::npos;
+    return n.size() > 10 && n.rfind("derivative", 0) == 0 && n.find_first_not_of("0123456789", 10) == std::string::npos;
 }
 
 bool numberName(const std::string& n) {
@@ -76,7 +75,8 @@ void considerGroups(const fs::path& caseDir, Consider consider) {
         if (!realFolder(caseDir / g)) continue;
         for (const fs::directory_entry& e : fs::directory_iterator(caseDir / g, ec)) {
             const std::string rel = g + "/" + e.path().filename().string();
-            if (group == std::string("statistics")) consider(rel, true, {"responseStatistics", "seaStatePower"}, rel);
+            if (group == std::string("statistics"))
+                consider(rel, true, {"responseStatistics", "seaStatePower"}, rel);
             else if (group == std::string("spectra") || quantityFolderName(e.path().filename().string()))
                 consider(rel, true, {}, "");
         }
@@ -91,7 +91,8 @@ std::vector<std::string> staleOutputs(const fs::path& caseDir, const std::vector
     std::vector<std::string> stale;
     auto consider = [&](const std::string& rel, bool tables, std::initializer_list<const char*> classes,
                         const std::string& location) {
-        if (!written.count(rel) && realFolder(caseDir / rel) && writtenByOFreq(caseDir / rel, tables, classes, location))
+        if (!written.count(rel) && realFolder(caseDir / rel) &&
+            writtenByOFreq(caseDir / rel, tables, classes, location))
             stale.push_back(rel);
     };
     std::error_code ec;

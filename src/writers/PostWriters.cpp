@@ -34,7 +34,8 @@ MatrixXc pointValues(const CaseModel& model, const RunResults& results, const Bo
     const Body& body = model.bodies[p.body];
     const MatrixXc& x = results.motion[f];
     return q.factor(model.control.frequencies[f]) *
-           pointResponse(p, body, x.middleRows(results.layout.offset[p.body], static_cast<Eigen::Index>(body.dofs.size())));
+           pointResponse(p, body,
+                         x.middleRows(results.layout.offset[p.body], static_cast<Eigen::Index>(body.dofs.size())));
 }
 
 std::string pointResponseFileName(Quantity q) {
@@ -70,11 +71,10 @@ std::string pointResponseFile(const CaseModel& model, const std::vector<BodyPoin
 std::string pointTable(const CaseModel& model, const BodyPoint& bp, const std::vector<MatrixXc>& values, Quantity q) {
     const int p = model.control.writePrecision;
     std::string s = "# oFreq " + q.name() + " of point " + bp.name + " on body " + model.bodies[bp.body].name +
-                    ", per unit wave amplitude; time dependence exp(+i omega t)\n# " +
-                    q.translationUnits() +
+                    ", per unit wave amplitude; time dependence exp(+i omega t)\n# " + q.translationUnits() +
                     " along global x y z; phase in degrees\n# omega[rad/s] direction[deg] component amplitude[" +
-                    q.translationUnit() + "] phase[deg] real[" + q.translationUnit() + "] imag[" +
-                    q.translationUnit() + "]\n";
+                    q.translationUnit() + "] phase[deg] real[" + q.translationUnit() + "] imag[" + q.translationUnit() +
+                    "]\n";
     static const char* names[3] = {"x", "y", "z"};
     for (std::size_t f = 0; f < model.control.frequencies.size(); ++f) {
         const MatrixXc& v = values[f];
@@ -100,14 +100,20 @@ std::string forcesFile(const CaseModel& model, const std::vector<BodyForces>& fo
         dofsLine(s, model.bodies[b]);
         std::string open;  // the sub-dictionary (userReactive, crossBody) being written
         eachCategory(bf, [&](const char* category, const std::string& name, const MatrixXc& v) {
-            if (open != category && !open.empty()) { s += "    }\n"; open.clear(); }
+            if (open != category && !open.empty()) {
+                s += "    }\n";
+                open.clear();
+            }
             if (name.empty()) {
                 s += "    " + std::string(category) + "\n";
                 appendValueRows(s, v, p, "    ");
                 s += ";\n";
                 return;
             }
-            if (open != category) { s += "    " + std::string(category) + "\n    {\n"; open = category; }
+            if (open != category) {
+                s += "    " + std::string(category) + "\n    {\n";
+                open = category;
+            }
             const std::size_t slash = name.find('/');
             if (slash == std::string::npos) {
                 s += "        " + name + "\n";
@@ -128,10 +134,12 @@ std::string forcesFile(const CaseModel& model, const std::vector<BodyForces>& fo
 std::string forcesTable(const CaseModel& model, const std::vector<std::vector<BodyForces>>& forces, std::size_t b) {
     const int p = model.control.writePrecision;
     const Body& body = model.bodies[b];
-    std::string s = "# oFreq forces on body " + body.name + " by category, per unit wave amplitude; exp(+i omega t)\n"
-                    "# forces in N/m, moments in N m/m, about the referencePoint; label = category[/force[/linkedBody]]:dof\n"
-                    "# omega[rad/s] direction[deg] label amplitude[N/m|N*m/m] phase[deg] real[N/m|N*m/m] "
-                    "imag[N/m|N*m/m]\n";
+    std::string s =
+        "# oFreq forces on body " + body.name +
+        " by category, per unit wave amplitude; exp(+i omega t)\n"
+        "# forces in N/m, moments in N m/m, about the referencePoint; label = category[/force[/linkedBody]]:dof\n"
+        "# omega[rad/s] direction[deg] label amplitude[N/m|N*m/m] phase[deg] real[N/m|N*m/m] "
+        "imag[N/m|N*m/m]\n";
     for (std::size_t f = 0; f < model.control.frequencies.size(); ++f) {
         const double omega = model.control.frequencies[f];
         const BodyForces& bf = forces[f][b];
@@ -210,7 +218,8 @@ void seaStateHeader(std::string& s, const SeaStateRun& run) {
     appendNumber(s, run.state.spreading, 10);
     s += ", duration ";
     appendNumber(s, run.state.duration, 10);
-    s += " s\n// Spectral moments m_n = int omega^n S_x d omega by the trapezoidal rule over the case's frequencies, which\n"
+    s += " s\n// Spectral moments m_n = int omega^n S_x d omega by the trapezoidal rule over the case's frequencies, "
+         "which\n"
          "// cover a fraction ";
     appendNumber(s, run.coverage, 6);
     s += " of the wave spectrum's m0. rms = sqrt(m0), significantAmplitude = 2 sqrt(m0), Tz = 2 pi sqrt(m0/m2),\n"
@@ -244,8 +253,11 @@ void statisticsEntries(std::string& s, const std::vector<ResponseStatistics>& st
 std::string statisticsFile(const CaseModel& model, const SeaStateRun& run, const SeaStateResults& r, std::size_t k) {
     const Quantity q = model.control.outputs[k];
     std::string s = foamFileHeader("responseStatistics", "postProcessing/statistics/" + run.state.name, q.name());
-    s += "// oFreq statistics of " + q.name() + " (" + q.meaning() + ") in the sea state: rms and amplitudes in\n"
-         "// the response's own units (the RAO's " + q.units() + ", times metres of wave), m_n in their squares\n"
+    s += "// oFreq statistics of " + q.name() + " (" + q.meaning() +
+         ") in the sea state: rms and amplitudes in\n"
+         "// the response's own units (the RAO's " +
+         q.units() +
+         ", times metres of wave), m_n in their squares\n"
          "// times (rad/s)^n.\n";
     seaStateHeader(s, run);
     for (std::size_t b = 0; b < model.bodies.size(); ++b) {
@@ -275,12 +287,13 @@ std::string pointStatisticsFile(const CaseModel& model, const SeaStateRun& run, 
 
 std::string statisticsTable(const CaseModel& model, const SeaStateRun& run, const SeaStateResults& r, std::size_t b) {
     const int p = model.control.writePrecision;
-    std::string s = "# oFreq statistics of body " + model.bodies[b].name + " in sea state " + run.state.name + ": " +
-                    run.state.spectrum.describe() +
-                    "\n# u = the unit of the response, by quantity and DOF: m or rad (motion), m/s or rad/s (velocity), "
-                    "m/s^2 or rad/s^2 (acceleration), m/s^N or rad/s^N (derivativeN)\n# quantity dof m0[u^2] "
-                    "m1[u^2*rad/s] m2[u^2*(rad/s)^2] m4[u^2*(rad/s)^4] rms[u] significantAmplitude[u] "
-                    "significantDoubleAmplitude[u] Tz[s] mostProbableMaximum[u]\n";
+    std::string s =
+        "# oFreq statistics of body " + model.bodies[b].name + " in sea state " + run.state.name + ": " +
+        run.state.spectrum.describe() +
+        "\n# u = the unit of the response, by quantity and DOF: m or rad (motion), m/s or rad/s (velocity), "
+        "m/s^2 or rad/s^2 (acceleration), m/s^N or rad/s^N (derivativeN)\n# quantity dof m0[u^2] "
+        "m1[u^2*rad/s] m2[u^2*(rad/s)^2] m4[u^2*(rad/s)^4] rms[u] significantAmplitude[u] "
+        "significantDoubleAmplitude[u] Tz[s] mostProbableMaximum[u]\n";
     for (std::size_t k = 0; k < model.control.outputs.size(); ++k) {
         const Quantity q = model.control.outputs[k];
         const std::vector<ResponseStatistics>& st = r.bodies[k][b];
@@ -301,9 +314,11 @@ std::string spectraTable(const CaseModel& model, const SeaStateRun& run, const S
     const int p = model.control.writePrecision;
     const Body& body = model.bodies[b];
     std::string s = "# oFreq motion spectra of body " + body.name + " in sea state " + run.state.name + ": " +
-                    run.state.spectrum.describe() + "\n# S_wave in m^2 s/rad; S_<dof> = sum_k w_k |X|^2 S_wave, in m^2 s/rad "
+                    run.state.spectrum.describe() +
+                    "\n# S_wave in m^2 s/rad; S_<dof> = sum_k w_k |X|^2 S_wave, in m^2 s/rad "
                     "(translations) or rad^2 s/rad (rotations)\n# omega[rad/s] S_wave[m^2/(rad/s)]";
-    for (Dof d : body.dofs) s += " S_" + std::string(dofName(d)) + (isRotation(d) ? "[rad^2/(rad/s)]" : "[m^2/(rad/s)]");
+    for (Dof d : body.dofs)
+        s += " S_" + std::string(dofName(d)) + (isRotation(d) ? "[rad^2/(rad/s)]" : "[m^2/(rad/s)]");
     s += '\n';
     std::vector<std::size_t> order(model.control.frequencies.size());
     for (std::size_t f = 0; f < order.size(); ++f) order[f] = f;
@@ -329,8 +344,10 @@ std::string seaStatePowerFile(const CaseModel& model, const SeaStateRun& run, co
                               const PowerSettings& power) {
     const int p = model.control.writePrecision;
     std::string s = foamFileHeader("seaStatePower", "postProcessing/statistics/" + run.state.name, "power");
-    s += "// oFreq mean absorbed power in the sea state: P = int 2 S(omega) sum_k w_k P1(omega, beta_k) d omega, P1 the\n"
-         "// power per unit amplitude squared; J = rho g^2 int S(omega) / (2 omega) d omega, the deep-water energy flux\n"
+    s += "// oFreq mean absorbed power in the sea state: P = int 2 S(omega) sum_k w_k P1(omega, beta_k) d omega, P1 "
+         "the\n"
+         "// power per unit amplitude squared; J = rho g^2 int S(omega) / (2 omega) d omega, the deep-water energy "
+         "flux\n"
          "// per metre of crest; captureWidth = P / J. Trapezoidal rule over the case's frequencies.\n";
     seaStateHeader(s, run);
     const double j = r.energyFlux;

@@ -116,7 +116,8 @@ std::string responseTable(const CaseModel& model, const RunResults& results, std
         const Complex factor = q.factor(omega);
         for (std::size_t j = 0; j < model.control.directions.size(); ++j) {
             for (std::size_t i = 0; i < body.dofs.size(); ++i) {
-                const Complex z = factor * results.motion[f](o + static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+                const Complex z =
+                    factor * results.motion[f](o + static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
                 appendTableRow(s, omega, model.control.directions[j], dofName(body.dofs[i]), z, p);
             }
         }

@@ -2,10 +2,10 @@
 // offset reference point), the user force sums (eq. 2.6-2.8), the hydrodynamic matrices (eq. 3.1-3.5), the global
 // assembly (eq. 5.1-5.4) and the sum over derivative orders (eq. 6.1). The case model is built in code, so these
 // tests do not depend on the parser.
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <functional>
 
@@ -94,8 +94,7 @@ Body bodyOfPoints(const std::vector<PointMass>& points, const Vector3& reference
     return makeBody("points", m, inertia, g, referencePoint, std::move(dofs));
 }
 
-const std::vector<PointMass> fourPoints{
-    {1, {1, 0, 0}}, {2, {0, 1, 1}}, {3, {-1, 2, 0.5}}, {4, {0.5, -1, -2}}};
+const std::vector<PointMass> fourPoints{{1, {1, 0, 0}}, {2, {0, 1, 1}}, {3, {-1, 2, 0.5}}, {4, {0.5, -1, -2}}};
 
 }  // namespace
 
@@ -119,13 +118,12 @@ TEST(AssemblyMomentum, CentreOfMassBelowTheReferencePointByHand) {
     // Roll phi moves G by phi e_x x r = (0, phi, 0): sway-roll coupling m (+1) = +2.
     // Roll and pitch gain m |r|^2 = 2 (parallel axes); yaw and heave are unaffected.
     const Body b = makeBody("b", 2, Vector3(1, 2, 3).asDiagonal(), Vector3(4, 5, -1), Vector3(4, 5, 0), allSix);
-    const MatrixX expected = mat(6, 6, {
-        2, 0, 0,  0, -2, 0,   // surge
-        0, 2, 0,  2,  0, 0,   // sway
-        0, 0, 2,  0,  0, 0,   // heave
-        0, 2, 0,  3,  0, 0,   // roll:  1 + 2
-       -2, 0, 0,  0,  4, 0,   // pitch: 2 + 2
-        0, 0, 0,  0,  0, 3}); // yaw
+    const MatrixX expected = mat(6, 6, {2,  0, 0, 0, -2, 0,    // surge
+                                        0,  2, 0, 2, 0,  0,    // sway
+                                        0,  0, 2, 0, 0,  0,    // heave
+                                        0,  2, 0, 3, 0,  0,    // roll:  1 + 2
+                                        -2, 0, 0, 0, 4,  0,    // pitch: 2 + 2
+                                        0,  0, 0, 0, 0,  3});  // yaw
     expectNear(momentumMatrix(b), expected, 1e-15, "momentum matrix");
 }
 
@@ -168,8 +166,8 @@ CaseModel twoBodyUserModel() {
     m.control.directions = {30, 90};
     m.bodies.push_back(makeBody("A", 10, Vector3(1, 2, 3).asDiagonal(), Vector3::Zero(), Vector3::Zero(),
                                 {Dof::surge, Dof::heave, Dof::pitch}));
-    m.bodies.push_back(makeBody("B", 4, Vector3(5, 6, 7).asDiagonal(), Vector3(5, 0, 0), Vector3(5, 0, 0),
-                                {Dof::yaw, Dof::heave}));
+    m.bodies.push_back(
+        makeBody("B", 4, Vector3(5, 6, 7).asDiagonal(), Vector3(5, 0, 0), Vector3(5, 0, 0), {Dof::yaw, Dof::heave}));
     Body& a = m.bodies[0];
     Body& b = m.bodies[1];
     a.reactiveForces.push_back(
@@ -230,14 +228,15 @@ TEST(AssemblyUserForces, ActiveSumInterpolatesTabulatedForces) {
     pump.values(1, 2) = Complex(3, 1);
     b.activeForces = {constant, pump};
 
-    struct Point { double omega; Complex heavePump; };
+    struct Point {
+        double omega;
+        Complex heavePump;
+    };
     for (const Point& p : {
-             Point{0.1, {1, 0}},          // table points
-             Point{0.5, {2, 0.5}},
-             Point{1.0, {3, 1}},
-             Point{0.3, {1.5, 0.25}},     // halfway between 0.1 and 0.5
-             Point{0.2, {1.25, 0.125}},   // a quarter of the way
-             Point{0.75, {2.5, 0.75}},    // halfway between 0.5 and 1.0
+             Point{0.1, {1, 0}},                                                 // table points
+             Point{0.5, {2, 0.5}}, Point{1.0, {3, 1}}, Point{0.3, {1.5, 0.25}},  // halfway between 0.1 and 0.5
+             Point{0.2, {1.25, 0.125}},                                          // a quarter of the way
+             Point{0.75, {2.5, 0.75}},                                           // halfway between 0.5 and 1.0
          }) {
         VectorXc out(2);
         sumUserActive(b, p.omega, out);
@@ -257,10 +256,12 @@ TEST(AssemblyUserForces, ActiveSumInterpolatesTabulatedForces) {
 
 namespace {
 
-int e(Dof d) { return dofIndex(d); }
+int e(Dof d) {
+    return dofIndex(d);
+}
 
-using MatrixFn = std::function<double(Dof, Dof, double)>;            // (row DOF, column DOF, omega)
-using ExcitationFn = std::function<Complex(Dof, double, double)>;    // (DOF, omega, direction)
+using MatrixFn = std::function<double(Dof, Dof, double)>;          // (row DOF, column DOF, omega)
+using ExcitationFn = std::function<Complex(Dof, double, double)>;  // (DOF, omega, direction)
 
 // A database whose every entry is a function of the DOF names, so that an expected value can be written for a
 // body's DOFs without knowing where the database keeps them.
@@ -323,14 +324,24 @@ std::vector<Eigen::Index> indexIn(const std::vector<Dof>& dbDofs, const std::vec
 
 // Database A: every entry linear in omega (and in the direction), so linear interpolation must reproduce it
 // exactly at any frequency and direction in range.
-double K0(Dof p, Dof q, double) { return 1000 + 10 * e(p) + e(q); }
-double B1(Dof p, Dof q, double w) { return w * (20 * e(p) + e(q)); }
-double A2(Dof p, Dof q, double w) { return 3 + w * (e(p) + 100 * e(q)); }
-Complex F(Dof p, double w, double beta) { return {1 + e(p) + 2 * w + beta / 45, w * beta / 90 - e(p)}; }
+double K0(Dof p, Dof q, double) {
+    return 1000 + 10 * e(p) + e(q);
+}
+double B1(Dof p, Dof q, double w) {
+    return w * (20 * e(p) + e(q));
+}
+double A2(Dof p, Dof q, double w) {
+    return 3 + w * (e(p) + 100 * e(q));
+}
+Complex F(Dof p, double w, double beta) {
+    return {1 + e(p) + 2 * w + beta / 45, w * beta / 90 - e(p)};
+}
 
 const std::vector<Dof> dbADofs{Dof::pitch, Dof::surge, Dof::heave, Dof::roll};
 
-HydroDatabase databaseA() { return makeDb("dbA", dbADofs, {0.5, 1.5}, {0, 90}, K0, B1, A2, F); }
+HydroDatabase databaseA() {
+    return makeDb("dbA", dbADofs, {0.5, 1.5}, {0, 90}, K0, B1, A2, F);
+}
 
 }  // namespace
 
@@ -421,14 +432,28 @@ TEST(AssemblyHydro, CrossBodyBlocksWithAndWithoutStiffness) {
 namespace {
 
 // Database B: one frequency (1.0), two directions.
-double KB(Dof p, Dof q, double) { return 500 + 10 * e(p) + e(q); }
-double BB(Dof p, Dof q, double w) { return w * (e(p) + e(q)); }
-double AB(Dof, Dof, double) { return 0.25; }
-Complex FB(Dof p, double w, double beta) { return {static_cast<double>(e(p)), w + beta / 90}; }
+double KB(Dof p, Dof q, double) {
+    return 500 + 10 * e(p) + e(q);
+}
+double BB(Dof p, Dof q, double w) {
+    return w * (e(p) + e(q));
+}
+double AB(Dof, Dof, double) {
+    return 0.25;
+}
+Complex FB(Dof p, double w, double beta) {
+    return {static_cast<double>(e(p)), w + beta / 90};
+}
 // Cross-body A -> B.
-double CK(Dof p, Dof q, double) { return 7 + e(p) + 3 * e(q); }
-double CB(Dof p, Dof q, double w) { return 2 + w * e(p) * e(q); }
-double CA(Dof p, Dof q, double w) { return 0.5 + w * (e(p) - e(q)); }
+double CK(Dof p, Dof q, double) {
+    return 7 + e(p) + 3 * e(q);
+}
+double CB(Dof p, Dof q, double w) {
+    return 2 + w * e(p) * e(q);
+}
+double CA(Dof p, Dof q, double w) {
+    return 0.5 + w * (e(p) - e(q));
+}
 
 CaseModel twoBodyFullModel() {
     CaseModel m = twoBodyUserModel();

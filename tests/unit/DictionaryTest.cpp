@@ -17,13 +17,17 @@ using testsupport::writeFile;
 namespace {
 
 // Every in-memory dictionary is shown as the file constant/test, with top-level scope name "test".
-Dictionary parse(const std::string& text) { return parseString(text, "constant/test", "test"); }
+Dictionary parse(const std::string& text) {
+    return parseString(text, "constant/test", "test");
+}
 
 InputError parseError(const std::string& text) {
     return thrown<InputError>([&] { parse(text); });
 }
 
-double number(const Dictionary& d, const std::string& keyword) { return readNumber(d.lookup(keyword)); }
+double number(const Dictionary& d, const std::string& keyword) {
+    return readNumber(d.lookup(keyword));
+}
 
 std::string text(const Entry& e) {
     ValueReader r(e);
@@ -73,8 +77,7 @@ TEST(DictionaryFile, ReadsEveryConstructFromTheDataFolder) {
     EXPECT_EQ(f.lookup("dofs").path(), "kitchenSink/float/dofs");
     EXPECT_EQ(number(f.subDict("drag"), "coefficient"), 9.81);
     EXPECT_EQ(f.subDict("drag").lookup("coefficient").path(), "kitchenSink/float/drag/coefficient");
-    EXPECT_EQ(readNumberList(f.lookup("inertia")),
-              (std::vector<double>{2.09e7, 0, 0, 2.13e7, 0, 3.71e7}));
+    EXPECT_EQ(readNumberList(f.lookup("inertia")), (std::vector<double>{2.09e7, 0, 0, 2.13e7, 0, 3.71e7}));
 }
 
 TEST(DictionaryHeader, IsOptionalAndItsClassIsChecked) {
@@ -104,15 +107,15 @@ TEST(DictionaryHeader, IsOptionalAndItsClassIsChecked) {
 
 TEST(DictionaryComments, LineAndBlockCommentsAreDroppedAndLinesStillCounted) {
     const Dictionary d = parse(
-        "// a line comment\n"                       // 1
-        "mass /* inline */ 5; // trailing\n"        // 2
-        "/* a block\n"                              // 3
-        "   comment over\n"                         // 4
-        "   three lines */\n"                       // 5
-        "length 2;  /* holds // and { ( ; */\n"     // 6
-        "url \"a//b /* not a comment */\";\n"       // 7
-        "width/*glued*/3;\n"                        // 8
-        "depth 4;//glued\n");                       // 9
+        "// a line comment\n"                    // 1
+        "mass /* inline */ 5; // trailing\n"     // 2
+        "/* a block\n"                           // 3
+        "   comment over\n"                      // 4
+        "   three lines */\n"                    // 5
+        "length 2;  /* holds // and { ( ; */\n"  // 6
+        "url \"a//b /* not a comment */\";\n"    // 7
+        "width/*glued*/3;\n"                     // 8
+        "depth 4;//glued\n");                    // 9
     EXPECT_EQ(number(d, "mass"), 5);
     EXPECT_EQ(number(d, "length"), 2);
     EXPECT_EQ(d.lookup("length").firstLine(), 6);
@@ -152,14 +155,14 @@ TEST(DictionaryValues, NumbersWordsAndStrings) {
 
 TEST(DictionarySubDictionaries, CarryScopedPathsAndLines) {
     const Dictionary d = parse(
-        "bodies\n"          // 1
-        "{\n"               // 2
-        "    float\n"       // 3
-        "    {\n"           // 4
-        "        mass 5;\n" // 5
+        "bodies\n"                     // 1
+        "{\n"                          // 2
+        "    float\n"                  // 3
+        "    {\n"                      // 4
+        "        mass 5;\n"            // 5
         "        inner { deep 1; }\n"  // 6
-        "    }\n"           // 7
-        "}\n");             // 8
+        "    }\n"                      // 7
+        "}\n");                        // 8
     const Entry& floatEntry = d.subDict("bodies").lookup("float");
     EXPECT_EQ(floatEntry.path(), "test/bodies/float");
     EXPECT_EQ(floatEntry.firstLine(), 3);
@@ -241,13 +244,13 @@ TEST(DictionaryInclude, IsRelativeToTheIncludingFile) {
               "#include \"shared/common\"\n"
               "float\n"
               "{\n"
-              "    #include \"floatMass\"\n"    // constant/floatMass, not constant/shared/floatMass
+              "    #include \"floatMass\"\n"  // constant/floatMass, not constant/shared/floatMass
               "    dofs (heave);\n"
               "}\n");
     writeFile(dir / "constant/shared/common",
               "FoamFile { version 2.0; format ascii; class dictionary; object common; }\n"
               "g 9.81;\n"
-              "#include \"deeper/more\"\n");      // constant/shared/deeper/more
+              "#include \"deeper/more\"\n");  // constant/shared/deeper/more
     writeFile(dir / "constant/shared/deeper/more", "\n\nrho 1025;\n");
     writeFile(dir / "constant/floatMass", "mass 5;\n");
     writeFile(dir / "constant/shared/floatMass", "mass 999;\n");  // the wrong one: must not be read
@@ -338,7 +341,7 @@ TEST(DictionaryMacros, SubstituteAndMergeWholeDictionaries) {
         "merged\n"
         "{\n"
         "    $base;\n"
-        "    mass 7;\n"      // overrides the merged mass
+        "    mass 7;\n"  // overrides the merged mass
         "    extra 1;\n"
         "}\n");
     const Entry& copy = d.lookup("copy");
@@ -382,8 +385,8 @@ TEST(DictionaryMacros, UndefinedOrMisplacedMacrosAreErrors) {
 
 TEST(DictionaryErrors, MissingSemicolonBetweenValuesIsFoundWhenTheValueIsRead) {
     const Dictionary d = parse(
-        "mass 5\n"                      // 1: ';' missing
-        "inertia (1 0 0 1 0 1);\n");    // 2
+        "mass 5\n"                    // 1: ';' missing
+        "inertia (1 0 0 1 0 1);\n");  // 2
     const InputError e = thrown<InputError>([&] { readNumber(d.lookup("mass")); });
     EXPECT_EQ(e.where().file, "constant/test");
     EXPECT_EQ(e.where().path, "test/mass");
@@ -397,10 +400,10 @@ TEST(DictionaryErrors, MissingSemicolonBetweenValuesIsFoundWhenTheValueIsRead) {
 
 TEST(DictionaryErrors, MissingSemicolonBeforeClosingBrace) {
     const InputError e = parseError(
-        "float\n"           // 1
-        "{\n"               // 2
-        "    mass 5\n"      // 3: ';' missing
-        "}\n");             // 4
+        "float\n"       // 1
+        "{\n"           // 2
+        "    mass 5\n"  // 3: ';' missing
+        "}\n");         // 4
     EXPECT_EQ(e.where().file, "constant/test");
     EXPECT_EQ(e.where().path, "test/float/mass");
     EXPECT_CONTAINS(e.what(), "found '}'");
@@ -414,9 +417,9 @@ TEST(DictionaryErrors, MissingSemicolonBeforeASubDictionaryPointsAtTheRightLine)
     // where the ';' is missing (line 1, after the value 5). The other branches ('}' and ValueReader::finish)
     // name the right line.
     const InputError e = parseError(
-        "mass 5\n"          // 1: ';' missing
-        "float\n"           // 2
-        "{\n"               // 3
+        "mass 5\n"  // 1: ';' missing
+        "float\n"   // 2
+        "{\n"       // 3
         "}\n");
     EXPECT_EQ(e.where().file, "constant/test");
     EXPECT_EQ(e.where().path, "test/mass");
@@ -433,9 +436,9 @@ TEST(DictionaryErrors, MissingSemicolonAtTheEndOfTheFile) {
 
 TEST(DictionaryErrors, UnclosedBrace) {
     const InputError e = parseError(
-        "float\n"           // 1
-        "{\n"               // 2
-        "    mass 5;\n");   // 3
+        "float\n"          // 1
+        "{\n"              // 2
+        "    mass 5;\n");  // 3
     EXPECT_EQ(e.where().file, "constant/test");
     EXPECT_EQ(e.where().path, "test/float");
     EXPECT_CONTAINS(e.what(), "found the end of the file, expected '}' to close the dictionary opened at line 2");

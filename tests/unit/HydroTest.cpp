@@ -38,7 +38,7 @@ void expectOutside(const std::vector<double>& grid, double x) {
 TEST(HydroBracket, InteriorPointsInterpolateLinearly) {
     const std::vector<double> grid{0, 1, 3};
     expectBracket(grid, 0.25, 0, 1, 0.25);
-    expectBracket(grid, 2, 1, 2, 0.5);    // (2 - 1) / (3 - 1)
+    expectBracket(grid, 2, 1, 2, 0.5);  // (2 - 1) / (3 - 1)
     expectBracket(grid, 2.5, 1, 2, 0.75);
     const std::vector<double> headings{-180, 0, 180};
     expectBracket(headings, -90, 0, 1, 0.5);
@@ -78,11 +78,11 @@ TEST(HydroBracket, OutsideTheRangeIsNothing) {
 TEST(HydroBracket, ValuesWithin1e9OfTheRangeSnapToAGridPoint) {
     // Range 3, so the tolerance is 3e-9.
     const std::vector<double> grid{0, 1, 3};
-    expectBracket(grid, 3 + 2e-9, 2, 2, 0);   // just past the end: the end
-    expectOutside(grid, 3 + 4e-9);            // beyond the tolerance
-    expectBracket(grid, -2e-9, 0, 0, 0);      // just before the start: the start
+    expectBracket(grid, 3 + 2e-9, 2, 2, 0);  // just past the end: the end
+    expectOutside(grid, 3 + 4e-9);           // beyond the tolerance
+    expectBracket(grid, -2e-9, 0, 0, 0);     // just before the start: the start
     expectOutside(grid, -4e-9);
-    expectBracket(grid, 1 - 2e-9, 1, 1, 0);   // either side of an interior point
+    expectBracket(grid, 1 - 2e-9, 1, 1, 0);  // either side of an interior point
     expectBracket(grid, 1 + 2e-9, 1, 1, 0);
     // Just beyond the tolerance of an interior point: a true interpolation with a tiny weight.
     expectBracket(grid, 1 + 4e-9, 1, 2, 2e-9, 1e-16);
@@ -220,7 +220,9 @@ TEST(HydroDatabaseReader, ReadsCrossBodyBlocks) {
 }
 
 TEST(HydroDatabaseReader, ShapeAndValueErrors) {
-    struct Bad { std::string from, to, message, path; };
+    struct Bad {
+        std::string from, to, message, path;
+    };
     const std::vector<Bad> cases{
         {"(0.5 1.0)", "(1.0 0.5)", "expected strictly increasing frequencies", "hydroData/buoy/frequencies"},
         {"(0.5 1.0)", "(-0.5 1.0)", "negative frequency", "hydroData/buoy/frequencies"},
@@ -251,9 +253,8 @@ TEST(HydroDatabaseReader, ShapeAndValueErrors) {
 
 TEST(HydroDatabaseReader, ChecksTheFoamFileClass) {
     const std::string text = replaced(dbHeader, "class hydroData", "class dictionary") + dbBody;
-    const InputError e = thrown<InputError>([&] {
-        readHydroDatabase(dict::parseString(text, "constant/hydroData/buoy", "hydroData/buoy"), "buoy");
-    });
+    const InputError e = thrown<InputError>(
+        [&] { readHydroDatabase(dict::parseString(text, "constant/hydroData/buoy", "hydroData/buoy"), "buoy"); });
     EXPECT_EQ(e.where().file, "constant/hydroData/buoy");
     EXPECT_EQ(e.where().firstLine, 1);
     EXPECT_CONTAINS(e.what(), "found class dictionary, expected class hydroData");

@@ -17,8 +17,8 @@ using testsupport::thrown;
 namespace {
 
 std::string header(const std::string& cls, const std::string& location, const std::string& object) {
-    return "FoamFile { version 2.0; format ascii; class " + cls + "; location \"" + location + "\"; object " +
-           object + "; }\n";
+    return "FoamFile { version 2.0; format ascii; class " + cls + "; location \"" + location + "\"; object " + object +
+           "; }\n";
 }
 
 // A case directory under construction.
@@ -133,8 +133,9 @@ TEST(ModelControl, DefaultsAreTakenAndLogged) {
 
 TEST(ModelControl, ExplicitValuesKeepTheirOrder) {
     CaseDir c;
-    c.control("application oFreq;\nfrequencies (0.6 0.2 0.4);\ndirections (0 45 -90);\n"
-              "outputs (velocity motion acceleration);\nwritePrecision 6;\n")
+    c.control(
+         "application oFreq;\nfrequencies (0.6 0.2 0.4);\ndirections (0 45 -90);\n"
+         "outputs (velocity motion acceleration);\nwritePrecision 6;\n")
         .bodies(oneBody);
     const CaseModel m = c.read();
     EXPECT_EQ(m.control.frequencies, (std::vector<double>{0.6, 0.2, 0.4}));
@@ -167,7 +168,11 @@ TEST(ModelControl, FrequencyRangeIsUniformInclusiveWithAnExactEnd) {
 }
 
 TEST(ModelControl, BadFrequencyRangesAreErrors) {
-    struct Bad { const char* text; const char* message; const char* path; };
+    struct Bad {
+        const char* text;
+        const char* message;
+        const char* path;
+    };
     for (const Bad& b : {
              Bad{"{ start 0.1; end 0.7; number 2.5; }", "expected a whole number of frequencies", "number"},
              Bad{"{ start 0.1; end 0.7; number 0; }", "expected a positive whole number of frequencies", "number"},
@@ -190,7 +195,10 @@ TEST(ModelControl, BadFrequencyRangesAreErrors) {
 }
 
 TEST(ModelControl, BadFrequencyListsAreErrors) {
-    struct Bad { const char* text; const char* message; };
+    struct Bad {
+        const char* text;
+        const char* message;
+    };
     for (const Bad& b : {
              Bad{"(0.2 -0.4)", "found -0.4, expected a frequency >= 0 rad/s"},
              Bad{"(0.2 0.4 0.2)", "found the frequency 0.2 twice"},
@@ -211,7 +219,10 @@ TEST(ModelControl, BadFrequencyListsAreErrors) {
 }
 
 TEST(ModelControl, OtherControlErrors) {
-    struct Bad { const char* text; const char* message; };
+    struct Bad {
+        const char* text;
+        const char* message;
+    };
     for (const Bad& b : {
              Bad{"directions (0 45 0);", "found the direction 0 twice"},
              Bad{"outputs (motion motion);", "found the output motion twice"},
@@ -321,8 +332,9 @@ TEST(ModelBodies, DefaultsAllSixDofsAndTheReferencePointAtTheCentreOfMass) {
 TEST(ModelBodies, DofSubsetInTheOrderGivenAndSeveralBodiesInFileOrder) {
     CaseDir c;
     c.control("frequencies (0.5);\n")
-        .bodies("zeta { mass 1; centreOfMass (0 0 0); referencePoint (1 0 0); dofs (heave surge); }\n"
-                "alpha { mass 2; inertia (1 0 0 1 0 1); centreOfMass (0 0 0); dofs (yaw heave pitch); }\n");
+        .bodies(
+            "zeta { mass 1; centreOfMass (0 0 0); referencePoint (1 0 0); dofs (heave surge); }\n"
+            "alpha { mass 2; inertia (1 0 0 1 0 1); centreOfMass (0 0 0); dofs (yaw heave pitch); }\n");
     const CaseModel m = c.read();
     ASSERT_EQ(m.bodies.size(), 2u);
     EXPECT_EQ(m.bodies[0].name, "zeta");  // file order, not alphabetical
@@ -335,7 +347,11 @@ TEST(ModelBodies, DofSubsetInTheOrderGivenAndSeveralBodiesInFileOrder) {
 }
 
 TEST(ModelBodies, BodyErrors) {
-    struct Bad { const char* body; const char* message; const char* path; };
+    struct Bad {
+        const char* body;
+        const char* message;
+        const char* path;
+    };
     for (const Bad& b : {
              Bad{"mass -1; inertia (1 0 0 1 0 1); centreOfMass (0 0 0);", "found -1, expected a positive mass in kg",
                  "bodies/float/mass"},
@@ -351,8 +367,8 @@ TEST(ModelBodies, BodyErrors) {
              Bad{"mass 1; centreOfMass (0 0 0); dofs (heave roll);",
                  "keyword inertia is undefined in dictionary bodies/float", ""},
              Bad{"mass 1; inertia (1 0 0 1 0 1);", "keyword centreOfMass is undefined in dictionary bodies/float", ""},
-             Bad{"mass 1; inertia (1 0 0 1 0 1); centreOfMass (0 0 0); colour red;",
-                 "found the unknown keyword colour", "bodies/float/colour"},
+             Bad{"mass 1; inertia (1 0 0 1 0 1); centreOfMass (0 0 0); colour red;", "found the unknown keyword colour",
+                 "bodies/float/colour"},
          }) {
         CaseDir c;
         c.control("frequencies (0.5);\n").bodies(std::string("float\n{\n    ") + b.body + "\n}\n");
@@ -434,16 +450,17 @@ TEST(ModelForces, ReactiveFullAndSparseFormsWithOrdersAndAliases) {
     CaseDir c;
     c.control("frequencies (0.5);\n")
         .bodies(bodyWithForces("mooring spring"))
-        .forces("mooring\n"
-                "{\n"
-                "    type reactive;\n"
-                "    order0 ((1 2) (3 4));\n"                   // full, rows/cols (heave pitch)
-                "    damping { pitch { heave 5; } }\n"          // order 1, sparse: equation pitch, variable heave
-                "    order3 { heave { heave 0.5; pitch -2; } }\n"
-                "    mass ((7 0) (0 8));\n"                     // order 2
-                "}\n"
-                "spring { type reactive; stiffness { heave { heave 9; } } }\n"
-                "unused { type reactive; order1 ((1 0) (0 1)); }\n");
+        .forces(
+            "mooring\n"
+            "{\n"
+            "    type reactive;\n"
+            "    order0 ((1 2) (3 4));\n"           // full, rows/cols (heave pitch)
+            "    damping { pitch { heave 5; } }\n"  // order 1, sparse: equation pitch, variable heave
+            "    order3 { heave { heave 0.5; pitch -2; } }\n"
+            "    mass ((7 0) (0 8));\n"  // order 2
+            "}\n"
+            "spring { type reactive; stiffness { heave { heave 9; } } }\n"
+            "unused { type reactive; order1 ((1 0) (0 1)); }\n");
     const CaseModel m = c.read();
     const Body& b = m.bodies[0];
     ASSERT_EQ(b.reactiveForces.size(), 2u);
@@ -471,12 +488,13 @@ TEST(ModelForces, OneOrderGivenTwiceIsAnError) {
     CaseDir c;
     c.control("frequencies (0.5);\n")
         .bodies(bodyWithForces("bad"))
-        .forces("bad\n"
-                "{\n"
-                "    type reactive;\n"
-                "    order1 ((1 0) (0 1));\n"   // line 5 of the file (the FoamFile header is line 1)
-                "    damping ((2 0) (0 2));\n"  // line 6
-                "}\n");
+        .forces(
+            "bad\n"
+            "{\n"
+            "    type reactive;\n"
+            "    order1 ((1 0) (0 1));\n"   // line 5 of the file (the FoamFile header is line 1)
+            "    damping ((2 0) (0 2));\n"  // line 6
+            "}\n");
     const InputError e = c.error();
     EXPECT_EQ(e.where().file, "constant/forces");
     EXPECT_EQ(e.where().firstLine, 6);
@@ -485,7 +503,10 @@ TEST(ModelForces, OneOrderGivenTwiceIsAnError) {
 }
 
 TEST(ModelForces, ReactiveForceErrors) {
-    struct Bad { const char* force; const char* message; };
+    struct Bad {
+        const char* force;
+        const char* message;
+    };
     for (const Bad& b : {
              Bad{"type reactive; order ((1 0) (0 1));", "found the unknown keyword order, expected type, order<N>"},
              Bad{"type reactive; order01 ((1 0) (0 1));", "found the unknown keyword order01"},
@@ -510,7 +531,10 @@ TEST(ModelForces, ReactiveForceErrors) {
 }
 
 TEST(ModelForces, ForceListErrors) {
-    struct Bad { const char* list; const char* message; };
+    struct Bad {
+        const char* list;
+        const char* message;
+    };
     for (const Bad& b : {
              Bad{"nope", "found the unknown force nope, expected a force defined in constant/forces"},
              Bad{"k k", "found the force k twice"},
@@ -543,8 +567,9 @@ TEST(ModelForces, CrossBodyForcesHaveTheOwnersRowsAndTheLinkedBodysColumns) {
     CaseDir c;
     c.control("frequencies (0.5);\n")
         .bodies(twoBodiesWith("crossBodyForces { pto B; tether B; }"))
-        .forces("pto { type crossBody; order1 { heave { yaw -1.2e6; } pitch { heave 3; } } }\n"
-                "tether { type crossBody; order0 ((1 2) (3 4) (5 6)); order4 { surge { heave 0.25; } } }\n");
+        .forces(
+            "pto { type crossBody; order1 { heave { yaw -1.2e6; } pitch { heave 3; } } }\n"
+            "tether { type crossBody; order0 ((1 2) (3 4) (5 6)); order4 { surge { heave 0.25; } } }\n");
     const CaseModel m = c.read();
     const Body& a = m.bodies[0];
     ASSERT_EQ(a.crossBodyForces.size(), 2u);
@@ -568,7 +593,10 @@ TEST(ModelForces, CrossBodyForcesHaveTheOwnersRowsAndTheLinkedBodysColumns) {
 }
 
 TEST(ModelForces, CrossBodyErrors) {
-    struct Bad { const char* links; const char* message; };
+    struct Bad {
+        const char* links;
+        const char* message;
+    };
     for (const Bad& b : {
              Bad{"crossBodyForces { pto C; }", "found the unknown body C"},
              Bad{"crossBodyForces { pto A; }", "found body A linked to itself"},
@@ -581,10 +609,11 @@ TEST(ModelForces, CrossBodyErrors) {
         CaseDir c;
         c.control("frequencies (0.5);\n")
             .bodies(twoBodiesWith(b.links))
-            .forces("pto { type crossBody; order1 { heave { yaw 1; } } }\n"
-                    "k { type reactive; order0 { heave { heave 1; } } }\n"
-                    "wrongColumn { type crossBody; order0 { heave { surge 1; } } }\n"
-                    "wrongShape { type crossBody; order0 ((1 2) (3 4)); }\n");
+            .forces(
+                "pto { type crossBody; order1 { heave { yaw 1; } } }\n"
+                "k { type reactive; order0 { heave { heave 1; } } }\n"
+                "wrongColumn { type crossBody; order0 { heave { surge 1; } } }\n"
+                "wrongShape { type crossBody; order0 ((1 2) (3 4)); }\n");
         EXPECT_CONTAINS(c.error().what(), b.message);
     }
 }
@@ -592,10 +621,12 @@ TEST(ModelForces, CrossBodyErrors) {
 TEST(ModelForces, ActiveConstantAndTabulatedForces) {
     CaseDir c;
     c.control("frequencies (0.1 0.7 1.0);\n")
-        .bodies("float { mass 1; inertia (1 0 0 1 0 1); centreOfMass (0 0 0); dofs (surge heave pitch);"
-                " forces (wind pump); }\n")
-        .forces("wind { type active; values { surge (1200 0); pitch (0 -3.5e4); } }\n"
-                "pump { type active; frequencies (0.1 0.5 1.0); values { heave ((1 0) (2 0.5) (3 1)); } }\n");
+        .bodies(
+            "float { mass 1; inertia (1 0 0 1 0 1); centreOfMass (0 0 0); dofs (surge heave pitch);"
+            " forces (wind pump); }\n")
+        .forces(
+            "wind { type active; values { surge (1200 0); pitch (0 -3.5e4); } }\n"
+            "pump { type active; frequencies (0.1 0.5 1.0); values { heave ((1 0) (2 0.5) (3 1)); } }\n");
     const CaseModel m = c.read();
     const Body& b = m.bodies[0];
     ASSERT_EQ(b.activeForces.size(), 2u);
@@ -618,8 +649,9 @@ TEST(ModelForces, TabulatedForceOutsideItsTableIsAnError) {
     CaseDir c;
     c.control("frequencies (0.05 0.5);\n")
         .bodies("float { mass 1; centreOfMass (0 0 0); dofs (heave); forces (pump); }\n")
-        .forces("pump\n{\n    type active;\n    frequencies (0.1 0.5 1.0);\n"  // line 5: the table
-                "    values { heave ((1 0) (2 0.5) (3 1)); }\n}\n");
+        .forces(
+            "pump\n{\n    type active;\n    frequencies (0.1 0.5 1.0);\n"  // line 5: the table
+            "    values { heave ((1 0) (2 0.5) (3 1)); }\n}\n");
     const InputError e = c.error();
     EXPECT_EQ(e.where().file, "constant/forces");
     EXPECT_EQ(e.where().firstLine, 5);
@@ -636,7 +668,10 @@ TEST(ModelForces, TabulatedForceOutsideItsTableIsAnError) {
 }
 
 TEST(ModelForces, ActiveForceErrors) {
-    struct Bad { const char* force; const char* message; };
+    struct Bad {
+        const char* force;
+        const char* message;
+    };
     for (const Bad& b : {
              Bad{"type active; frequencies (0.1 1.0); values { heave ((1 0)); }",
                  "found 1 complex values, expected one per table frequency (2)"},
@@ -661,8 +696,9 @@ TEST(ModelForces, ActiveForceErrors) {
 TEST(ModelForces, OneForceListedBySeveralBodiesActsOnEach) {
     CaseDir c;
     c.control("frequencies (0.5);\n")
-        .bodies("A { mass 1; centreOfMass (0 0 0); dofs (surge heave); forces (k); }\n"
-                "B { mass 1; centreOfMass (0 0 0); dofs (heave); forces (k); }\n")
+        .bodies(
+            "A { mass 1; centreOfMass (0 0 0); dofs (surge heave); forces (k); }\n"
+            "B { mass 1; centreOfMass (0 0 0); dofs (heave); forces (k); }\n")
         .forces("k { type reactive; stiffness { heave { heave 3; } } }\n");
     const CaseModel m = c.read();
     ASSERT_EQ(m.bodies[0].reactiveForces.size(), 1u);
@@ -674,9 +710,10 @@ TEST(ModelForces, OneForceListedBySeveralBodiesActsOnEach) {
 TEST(ModelForces, OneCrossBodyForceLinkedToSeveralBodies) {
     CaseDir c;
     c.control("frequencies (0.5);\n")
-        .bodies("A { mass 1; centreOfMass (0 0 0); dofs (heave); crossBodyForces { pto (B C); } }\n"
-                "B { mass 1; centreOfMass (0 0 0); dofs (surge heave); }\n"
-                "C { mass 1; centreOfMass (0 0 0); dofs (heave); }\n")
+        .bodies(
+            "A { mass 1; centreOfMass (0 0 0); dofs (heave); crossBodyForces { pto (B C); } }\n"
+            "B { mass 1; centreOfMass (0 0 0); dofs (surge heave); }\n"
+            "C { mass 1; centreOfMass (0 0 0); dofs (heave); }\n")
         .forces("pto { type crossBody; order1 { heave { heave -2; } } }\n");
     const CaseModel m = c.read();
     const Body& a = m.bodies[0];
@@ -688,8 +725,9 @@ TEST(ModelForces, OneCrossBodyForceLinkedToSeveralBodies) {
 
     CaseDir twice;
     twice.control("frequencies (0.5);\n")
-        .bodies("A { mass 1; centreOfMass (0 0 0); dofs (heave); crossBodyForces { pto (B B); } }\n"
-                "B { mass 1; centreOfMass (0 0 0); dofs (heave); }\n")
+        .bodies(
+            "A { mass 1; centreOfMass (0 0 0); dofs (heave); crossBodyForces { pto (B B); } }\n"
+            "B { mass 1; centreOfMass (0 0 0); dofs (heave); }\n")
         .forces("pto { type crossBody; order1 { heave { heave -2; } } }\n");
     const InputError e = twice.error();
     EXPECT_EQ(e.where().file, "constant/bodies");
@@ -714,8 +752,9 @@ TEST(ModelBodies, BodyNamesMustBeUsableAsFileNames) {
 TEST(ModelHydro, DatabaseWithMoreDofsInAnotherOrder) {
     CaseDir c;
     c.control("frequencies (0.5);\ndirections (0 90);\n")
-        .bodies("float { mass 1; inertia (1 0 0 1 0 1); centreOfMass (0 0 -0.72); dofs (pitch surge);"
-                " hydroBody floatDb; }\n")
+        .bodies(
+            "float { mass 1; inertia (1 0 0 1 0 1); centreOfMass (0 0 -0.72); dofs (pitch surge);"
+            " hydroBody floatDb; }\n")
         .hydro("floatDb", hydroBody({"surge", "heave", "pitch"}, "(0 0 -0.72)", {"0.1", "1.0"}, {"0", "90"}));
     const CaseModel m = c.read();
     ASSERT_EQ(m.hydro.size(), 1u);
@@ -742,14 +781,16 @@ TEST(ModelHydro, BodyDofMissingFromTheDatabaseIsAnError) {
 TEST(ModelHydro, ReferencePointMismatchIsAnError) {
     CaseDir c;
     c.control("frequencies (0.5);\n")
-        .bodies("float { mass 1; inertia (1 0 0 1 0 1); centreOfMass (0 0 -0.72); referencePoint (0 0 0);"
-                " hydroBody db; }\n")
+        .bodies(
+            "float { mass 1; inertia (1 0 0 1 0 1); centreOfMass (0 0 -0.72); referencePoint (0 0 0);"
+            " hydroBody db; }\n")
         .hydro("db", hydroBody(allSix, "(0 0 -0.72)", {"0.1", "1.0"}, {"0"}));
     const InputError e = c.error();
     EXPECT_EQ(e.where().file, "constant/hydroData/db");
     EXPECT_EQ(e.where().path, "hydroData/db/referencePoint");
-    EXPECT_CONTAINS(e.what(), "found the database reference point (0 0 -0.72), which differs from the referencePoint "
-                              "(0 0 0) of body float");
+    EXPECT_CONTAINS(e.what(),
+                    "found the database reference point (0 0 -0.72), which differs from the referencePoint "
+                    "(0 0 0) of body float");
 
     // A difference of 1e-12 m is the same point.
     CaseDir same;
@@ -767,8 +808,9 @@ TEST(ModelHydro, FrequencyOutsideTheDatabaseNamesBodyValueAndRange) {
     const InputError e = c.error();
     EXPECT_EQ(e.where().file, "constant/hydroData/db");
     EXPECT_EQ(e.where().path, "hydroData/db/frequencies");
-    EXPECT_CONTAINS(e.what(), "found the run's frequency 1.2 rad/s outside the hydrodynamic database of body float, "
-                              "expected a frequency in its range [0.2, 1] rad/s");
+    EXPECT_CONTAINS(e.what(),
+                    "found the run's frequency 1.2 rad/s outside the hydrodynamic database of body float, "
+                    "expected a frequency in its range [0.2, 1] rad/s");
 }
 
 TEST(ModelHydro, DirectionOutsideTheDatabaseNamesBodyValueAndRange) {
@@ -778,8 +820,9 @@ TEST(ModelHydro, DirectionOutsideTheDatabaseNamesBodyValueAndRange) {
         .hydro("db", hydroBody(allSix, "(0 0 0)", {"0.2", "1.0"}, {"0", "90"}));
     const InputError e = c.error();
     EXPECT_EQ(e.where().path, "hydroData/db/directions");
-    EXPECT_CONTAINS(e.what(), "found the run's direction 180 degrees outside the hydrodynamic database of body float, "
-                              "expected a direction in its range [0, 90] degrees");
+    EXPECT_CONTAINS(e.what(),
+                    "found the run's direction 180 degrees outside the hydrodynamic database of body float, "
+                    "expected a direction in its range [0, 90] degrees");
 }
 
 TEST(ModelHydro, SymmetryXzServesTheMirroredHeadingsAndSaysSo) {
@@ -842,13 +885,15 @@ TEST(ModelHydro, ValuesWithin1e9OfADatabasePointSnapToIt) {
 }
 
 TEST(ModelHydro, CrossBodyBlocksLinkBodiesByDatabaseName) {
-    const std::string toB = "crossBody { dbB { addedMass ( ((1 2) (3 4) (5 6)) ((1 2) (3 4) (5 6)) );"
-                            " damping ( ((0 0) (0 0) (0 0)) ((0 0) (0 0) (0 0)) ); } }\n";
+    const std::string toB =
+        "crossBody { dbB { addedMass ( ((1 2) (3 4) (5 6)) ((1 2) (3 4) (5 6)) );"
+        " damping ( ((0 0) (0 0) (0 0)) ((0 0) (0 0) (0 0)) ); } }\n";
     const std::string toNobody = "crossBody { ghost { addedMass ( ((1) (1)) ); damping ( ((1) (1)) ); } }\n";
     CaseDir c;
     c.control("frequencies (0.5);\n")
-        .bodies("A { mass 1; inertia (1 0 0 1 0 1); centreOfMass (0 0 0); dofs (surge heave pitch); hydroBody dbA; }\n"
-                "B { mass 1; centreOfMass (5 0 0); dofs (heave); hydroBody dbB; }\n")
+        .bodies(
+            "A { mass 1; inertia (1 0 0 1 0 1); centreOfMass (0 0 0); dofs (surge heave pitch); hydroBody dbA; }\n"
+            "B { mass 1; centreOfMass (5 0 0); dofs (heave); hydroBody dbB; }\n")
         .hydro("dbA", hydroBody({"surge", "heave", "pitch"}, "(0 0 0)", {"0.1", "1.0"}, {"0"}, toB))
         .hydro("dbB", hydroBody({"surge", "heave"}, "(5 0 0)", {"0.5"}, {"0"}, toNobody));
     const CaseModel m = c.read();
@@ -862,12 +907,14 @@ TEST(ModelHydro, CrossBodyBlocksLinkBodiesByDatabaseName) {
 }
 
 TEST(ModelHydro, CrossBodyBlockWithTheWrongColumnCountIsAnError) {
-    const std::string toB = "crossBody { dbB { addedMass ( ((1) (3) (5)) ((1) (3) (5)) );"
-                            " damping ( ((0) (0) (0)) ((0) (0) (0)) ); } }\n";
+    const std::string toB =
+        "crossBody { dbB { addedMass ( ((1) (3) (5)) ((1) (3) (5)) );"
+        " damping ( ((0) (0) (0)) ((0) (0) (0)) ); } }\n";
     CaseDir c;
     c.control("frequencies (0.5);\n")
-        .bodies("A { mass 1; inertia (1 0 0 1 0 1); centreOfMass (0 0 0); dofs (surge heave pitch); hydroBody dbA; }\n"
-                "B { mass 1; centreOfMass (5 0 0); dofs (heave); hydroBody dbB; }\n")
+        .bodies(
+            "A { mass 1; inertia (1 0 0 1 0 1); centreOfMass (0 0 0); dofs (surge heave pitch); hydroBody dbA; }\n"
+            "B { mass 1; centreOfMass (5 0 0); dofs (heave); hydroBody dbB; }\n")
         .hydro("dbA", hydroBody({"surge", "heave", "pitch"}, "(0 0 0)", {"0.1", "1.0"}, {"0"}, toB))
         .hydro("dbB", hydroBody({"surge", "heave"}, "(5 0 0)", {"0.5"}, {"0"}));
     const InputError e = c.error();
@@ -878,8 +925,9 @@ TEST(ModelHydro, CrossBodyBlockWithTheWrongColumnCountIsAnError) {
 TEST(ModelHydro, OneDatabasePerBodyAndTheFileMustExist) {
     CaseDir c;
     c.control("frequencies (0.5);\n")
-        .bodies("A { mass 1; centreOfMass (0 0 0); dofs (heave); hydroBody db; }\n"
-                "B { mass 1; centreOfMass (0 0 0); dofs (heave); hydroBody db; }\n")
+        .bodies(
+            "A { mass 1; centreOfMass (0 0 0); dofs (heave); hydroBody db; }\n"
+            "B { mass 1; centreOfMass (0 0 0); dofs (heave); hydroBody db; }\n")
         .hydro("db", hydroBody({"heave"}, "(0 0 0)", {"0.1", "1.0"}, {"0"}));
     EXPECT_CONTAINS(c.error().what(), "found hydroBody db, which body A uses already");
 
@@ -900,12 +948,13 @@ TEST(ModelHydro, DatabaseGridTakesTheHydroDatasOwnFrequenciesAndDirections) {
     // The values as the database writes them (17 digits), not retyped: the run's grid is the database's, exactly.
     CaseDir c;
     c.control("frequencies database;\ndirections database;\n")
-        .bodies("A { mass 1; centreOfMass (0 0 0); dofs (heave); hydroBody dbA; }\n"
-                "B { mass 1; centreOfMass (5 0 0); dofs (heave); hydroBody dbB; }\n")
+        .bodies(
+            "A { mass 1; centreOfMass (0 0 0); dofs (heave); hydroBody dbA; }\n"
+            "B { mass 1; centreOfMass (5 0 0); dofs (heave); hydroBody dbB; }\n")
         .hydro("dbA", hydroBody({"heave"}, "(0 0 0)", {"0.10000000000000001", "0.52359877559829882", "1.5"},
                                 {"0", "22.5", "89.99999999999999"}))
-        .hydro("dbB", hydroBody({"surge", "heave"}, "(5 0 0)",
-                                {"0.10000000000000001", "0.52359877559829882", "1.5"}, {"0", "22.5", "89.99999999999999"}));
+        .hydro("dbB", hydroBody({"surge", "heave"}, "(5 0 0)", {"0.10000000000000001", "0.52359877559829882", "1.5"},
+                                {"0", "22.5", "89.99999999999999"}));
     const CaseModel m = c.read();
     EXPECT_EQ(m.control.frequencies, (std::vector<double>{0.10000000000000001, 0.52359877559829882, 1.5}));
     EXPECT_EQ(m.control.directions, (std::vector<double>{0, 22.5, 89.99999999999999}));
@@ -949,8 +998,9 @@ TEST(ModelHydro, DatabaseGridErrors) {
     EXPECT_CONTAINS(e.what(), "found directions database, but no body of the case has a hydroBody database");
 
     // Two databases on different grids: both named, with the first value that differs.
-    const std::string two = "A { mass 1; centreOfMass (0 0 0); dofs (heave); hydroBody dbA; }\n"
-                            "B { mass 1; centreOfMass (5 0 0); dofs (heave); hydroBody dbB; }\n";
+    const std::string two =
+        "A { mass 1; centreOfMass (0 0 0); dofs (heave); hydroBody dbA; }\n"
+        "B { mass 1; centreOfMass (5 0 0); dofs (heave); hydroBody dbB; }\n";
     CaseDir count;
     count.control("frequencies database;\n")
         .bodies(two)
@@ -959,8 +1009,9 @@ TEST(ModelHydro, DatabaseGridErrors) {
     e = count.error();
     EXPECT_EQ(e.where().file, "system/controlDict");
     EXPECT_EQ(e.where().path, "controlDict/frequencies");
-    EXPECT_CONTAINS(e.what(), "found frequencies database, but constant/hydroData/dbA has 3 frequencies and "
-                              "constant/hydroData/dbB has 2; expected all bodies' databases on one grid");
+    EXPECT_CONTAINS(e.what(),
+                    "found frequencies database, but constant/hydroData/dbA has 3 frequencies and "
+                    "constant/hydroData/dbB has 2; expected all bodies' databases on one grid");
 
     CaseDir value;
     value.control("frequencies (0.2);\ndirections database;\n")
@@ -970,8 +1021,9 @@ TEST(ModelHydro, DatabaseGridErrors) {
     e = value.error();
     EXPECT_EQ(e.where().firstLine, 3);
     EXPECT_EQ(e.where().path, "controlDict/directions");
-    EXPECT_CONTAINS(e.what(), "found directions database, but value 2 of the directions is 90 degrees in "
-                              "constant/hydroData/dbA and 180 degrees in constant/hydroData/dbB");
+    EXPECT_CONTAINS(e.what(),
+                    "found directions database, but value 2 of the directions is 90 degrees in "
+                    "constant/hydroData/dbA and 180 degrees in constant/hydroData/dbB");
 
     // `database` is the only word a grid takes.
     CaseDir word;

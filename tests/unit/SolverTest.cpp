@@ -1,7 +1,8 @@
 // Unit tests of the solver (seed section 7, eq. 7.3 without the inverse): known systems, badly scaled rows,
 // singular systems, several right-hand sides; and one end-to-end check of the singleBody tutorial's known answer.
-#include <Eigen/LU>
 #include <gtest/gtest.h>
+
+#include <Eigen/LU>
 
 #include "TestSupport.hpp"
 #include "assembly/GlobalSystem.hpp"
@@ -15,7 +16,9 @@ namespace {
 
 const Complex I(0, 1);
 
-std::vector<std::string> labels(std::initializer_list<const char*> names) { return {names.begin(), names.end()}; }
+std::vector<std::string> labels(std::initializer_list<const char*> names) {
+    return {names.begin(), names.end()};
+}
 
 void expectComplexNear(Complex actual, Complex expected, double tol, const std::string& what) {
     EXPECT_NEAR(actual.real(), expected.real(), tol) << what;
@@ -107,8 +110,9 @@ TEST(SolverSingular, AllZeroRowsAreNamedWithTheFrequency) {
     a(2, 2) = 2;
     a(0, 2) = 0.5;
     const MatrixXc b = MatrixXc::Ones(3, 2);
-    const SolveError e = thrown<SolveError>(
-        [&] { solveEquationOfMotion(a, b, labels({"float:surge", "float:heave", "float:pitch"}), 0.5); });
+    const SolveError e = thrown<SolveError>([&] {
+        solveEquationOfMotion(a, b, labels({"float:surge", "float:heave", "float:pitch"}), 0.5);
+    });
     EXPECT_CONTAINS(e.what(), "0.5 rad/s");
     EXPECT_CONTAINS(e.what(), "singular");
     EXPECT_CONTAINS(e.what(), "float:heave");
@@ -120,8 +124,9 @@ TEST(SolverSingular, ZeroColumnIsNamed) {
     // Both equations have coefficients, but no equation depends on the second motion.
     MatrixXc a(2, 2);
     a << 1, 0, 3, 0;
-    const SolveError e = thrown<SolveError>(
-        [&] { solveEquationOfMotion(a, MatrixXc::Ones(2, 1), labels({"buoy:heave", "buoy:yaw"}), 1.25); });
+    const SolveError e = thrown<SolveError>([&] {
+        solveEquationOfMotion(a, MatrixXc::Ones(2, 1), labels({"buoy:heave", "buoy:yaw"}), 1.25);
+    });
     EXPECT_CONTAINS(e.what(), "1.25 rad/s");
     EXPECT_CONTAINS(e.what(), "buoy:yaw");
 }
@@ -130,8 +135,9 @@ TEST(SolverSingular, RankDeficientWithoutZeroRowsIsAnError) {
     // Rows (1, 2) and (2, 4): singular although no row is zero.
     MatrixXc a(2, 2);
     a << 1, 2, 2, 4;
-    const SolveError e =
-        thrown<SolveError>([&] { solveEquationOfMotion(a, MatrixXc::Ones(2, 1), labels({"a:surge", "b:surge"}), 3); });
+    const SolveError e = thrown<SolveError>([&] {
+        solveEquationOfMotion(a, MatrixXc::Ones(2, 1), labels({"a:surge", "b:surge"}), 3);
+    });
     EXPECT_CONTAINS(e.what(), "3 rad/s");
     EXPECT_CONTAINS(e.what(), "singular");
     EXPECT_CONTAINS(e.what(), "reciprocal condition number");
@@ -158,8 +164,9 @@ TEST(SolverSingular, IllConditionedButSolvableReturnsItsConditionNumber) {
 TEST(SolverErrors, NonFiniteCoefficientsAndWrongShapes) {
     MatrixXc a = MatrixXc::Identity(2, 2);
     a(1, 0) = Complex(std::numeric_limits<double>::quiet_NaN(), 0);
-    const SolveError nan =
-        thrown<SolveError>([&] { solveEquationOfMotion(a, MatrixXc::Ones(2, 1), labels({"a", "b"}), 0.2); });
+    const SolveError nan = thrown<SolveError>([&] {
+        solveEquationOfMotion(a, MatrixXc::Ones(2, 1), labels({"a", "b"}), 0.2);
+    });
     EXPECT_CONTAINS(nan.what(), "non-finite");
     MatrixXc f = MatrixXc::Ones(2, 1);
     f(0, 0) = Complex(0, std::numeric_limits<double>::infinity());

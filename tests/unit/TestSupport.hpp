@@ -67,8 +67,10 @@ E thrown(F&& f) {
         return e;
     }
     ADD_FAILURE() << "expected an exception, none was thrown";
-    if constexpr (std::is_same_v<E, ofreq::InputError>) return E({}, "(no exception was thrown)");
-    else return E("(no exception was thrown)");
+    if constexpr (std::is_same_v<E, ofreq::InputError>)
+        return E({}, "(no exception was thrown)");
+    else
+        return E("(no exception was thrown)");
 }
 
 }  // namespace testsupport

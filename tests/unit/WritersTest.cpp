@@ -23,7 +23,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string folderName(double omega) { return frequencyFolderNames({omega}).at(0); }
+std::string folderName(double omega) {
+    return frequencyFolderNames({omega}).at(0);
+}
 
 }  // namespace
 
@@ -71,7 +73,7 @@ TEST(WritersNumbers, SignificantDigitsInTheShortestForm) {
     EXPECT_EQ(formatNumber(3.14159265, 3), "3.14");
     EXPECT_EQ(formatNumber(1.0 / 3.0, 10), "0.3333333333");
     EXPECT_EQ(formatNumber(2.0 / 3.0, 4), "0.6667");
-    EXPECT_EQ(formatNumber(0.5, 10), "0.5");           // no trailing zeros
+    EXPECT_EQ(formatNumber(0.5, 10), "0.5");  // no trailing zeros
     EXPECT_EQ(formatNumber(1e-05, 10), "1e-05");
     EXPECT_EQ(formatNumber(123456789012.0, 10), "1.23456789e+11");
     EXPECT_EQ(formatNumber(-1.5, 10), "-1.5");
@@ -117,15 +119,11 @@ RunResults twoBodyResults() {
     RunResults r;
     r.layout = globalLayout(twoBodyModel());  // rows 0-2 the float, row 3 the spar
     MatrixXc x0(4, 2);  // rows: float surge, heave, pitch, spar heave; columns: directions 0 and 45
-    x0 << Complex(1, 2), Complex(4, -1),
-          Complex(-3, 0), Complex(0, 0),
-          Complex(0, 0.25), Complex(1e-5, 0),
-          Complex(-1, -0.5), Complex(2, 0);
+    x0 << Complex(1, 2), Complex(4, -1), Complex(-3, 0), Complex(0, 0), Complex(0, 0.25), Complex(1e-5, 0),
+        Complex(-1, -0.5), Complex(2, 0);
     MatrixXc x1(4, 2);
-    x1 << Complex(1, 0), Complex(0, 1),
-          Complex(-1, -0.0), Complex(3, 4),
-          Complex(0, -2), Complex(-0.0, -0.0),
-          Complex(1, 1), Complex(-1, 0);
+    x1 << Complex(1, 0), Complex(0, 1), Complex(-1, -0.0), Complex(3, 4), Complex(0, -2), Complex(-0.0, -0.0),
+        Complex(1, 1), Complex(-1, 0);
     r.motion = {x0, x1};
     return r;
 }
@@ -176,8 +174,8 @@ TEST(WritersResponseFile, IsADictionaryThatReadsBack) {
     EXPECT_EQ(bodies, (std::vector<std::string>{"float", "spar"}));
 
     const auto f = readValue(d, "float");
-    ASSERT_EQ(f.size(), 2u);        // one row per direction
-    ASSERT_EQ(f[0].size(), 3u);     // one (re im) per DOF
+    ASSERT_EQ(f.size(), 2u);     // one row per direction
+    ASSERT_EQ(f[0].size(), 3u);  // one (re im) per DOF
     expectClose(f[0][0], Complex(1, 2), "float surge, 0 deg");
     expectClose(f[0][1], Complex(-3, 0), "float heave, 0 deg");
     expectClose(f[0][2], Complex(0, 0.25), "float pitch, 0 deg");
@@ -279,7 +277,8 @@ TEST(WritersTable, ColumnsAmplitudePhaseRealImag) {
     std::vector<std::string> header;
     const std::vector<Row> rows = readTable(responseTable(m, r, 0, Quantity::motion), &header);
     ASSERT_FALSE(header.empty());
-    EXPECT_EQ(header.back(), "# omega[rad/s] direction[deg] dof amplitude[m/m|rad/m] phase[deg] real[m/m|rad/m] imag[m/m|rad/m]");
+    EXPECT_EQ(header.back(),
+              "# omega[rad/s] direction[deg] dof amplitude[m/m|rad/m] phase[deg] real[m/m|rad/m] imag[m/m|rad/m]");
     bool namesConvention = false;
     for (const std::string& h : header)
         namesConvention = namesConvention || h.find("exp(+i omega t)") != std::string::npos;
@@ -300,9 +299,11 @@ TEST(WritersTable, ColumnsAmplitudePhaseRealImag) {
     //   surge 45 deg:  i        -> amplitude 1, phase 90
     //   heave 45 deg:  3 + 4i   -> amplitude 5, phase atan(4/3) = 53.13010235415598 degrees
     //   pitch 45 deg: -0 - 0i   -> amplitude 0, phase 0
-    struct Want { double amplitude, phase, re, im; };
-    const Want want[6] = {{1, 0, 1, 0}, {1, 180, -1, 0}, {2, -90, 0, -2},
-                          {1, 90, 0, 1}, {5, 53.13010235415598, 3, 4}, {0, 0, 0, 0}};
+    struct Want {
+        double amplitude, phase, re, im;
+    };
+    const Want want[6] = {{1, 0, 1, 0}, {1, 180, -1, 0}, {2, -90, 0, -2}, {1, 90, 0, 1}, {5, 53.13010235415598, 3, 4},
+                          {0, 0, 0, 0}};
     for (int k = 0; k < 6; ++k) {
         const Row& row = rows[6 + k];
         EXPECT_NEAR(row.amplitude, want[k].amplitude, 1e-9) << k;
@@ -459,8 +460,9 @@ TEST(WritersFunctionObjects, AnUnknownOutputIsAnErrorAtItsLine) {
     const InputError e = thrown<InputError>([&] { FunctionObjects functions(m); });
     EXPECT_EQ(e.where().file, "system/controlDict");
     EXPECT_EQ(e.where().firstLine, 5);
-    EXPECT_CONTAINS(e.what(), "found the unknown output 'speed', expected motion, velocity, acceleration, "
-                              "derivative<N> (N = 3 to 99), points, forces, power, statistics or naturalFrequencies");
+    EXPECT_CONTAINS(e.what(),
+                    "found the unknown output 'speed', expected motion, velocity, acceleration, "
+                    "derivative<N> (N = 3 to 99), points, forces, power, statistics or naturalFrequencies");
 }
 
 TEST(WritersFunctionObjects, TheTableOrdersTheTargetsAndEachOutputWritesWhatItComputed) {

@@ -33,7 +33,9 @@ std::string num(double x) {
     return ofreq::formatG(x, 12);
 }  // oFreqDiff's reports: 12 significant digits
 
-std::string cnum(std::complex<double> z) { return "(" + num(z.real()) + " " + num(z.imag()) + ")"; }
+std::string cnum(std::complex<double> z) {
+    return "(" + num(z.real()) + " " + num(z.imag()) + ")";
+}
 
 // The comparison of two response sets: differences of structure (folders, files, bodies, DOFs, grids) listed,
 // values compared entry by entry against the tolerance, the worst entry kept.
@@ -177,7 +179,10 @@ int main(int argc, char** argv) {
     double rtol = 1e-6, atol = 1e-9;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        if (a == "-help" || a == "--help" || a == "-h") { std::cout << usage; return 0; }
+        if (a == "-help" || a == "--help" || a == "-h") {
+            std::cout << usage;
+            return 0;
+        }
         if ((a == "-rtol" || a == "-atol") && i + 1 < argc) {
             if (!parseTolerance(argv[++i], a == "-rtol" ? rtol : atol)) {
                 std::cerr << "oFreqDiff: error: " << a << " needs a number >= 0, found " << argv[i] << '\n';
@@ -198,8 +203,14 @@ int main(int argc, char** argv) {
     try {
         const ResponseSet A = readResponseSet(cases[0]);
         const ResponseSet B = readResponseSet(cases[1]);
-        if (A.empty()) { std::cerr << "oFreqDiff: error: " << cases[0] << " has no frequency folders\n"; return 2; }
-        if (B.empty()) { std::cerr << "oFreqDiff: error: " << cases[1] << " has no frequency folders\n"; return 2; }
+        if (A.empty()) {
+            std::cerr << "oFreqDiff: error: " << cases[0] << " has no frequency folders\n";
+            return 2;
+        }
+        if (B.empty()) {
+            std::cerr << "oFreqDiff: error: " << cases[1] << " has no frequency folders\n";
+            return 2;
+        }
         return compare(A, B, rtol, atol);
     } catch (const std::exception& e) {
         std::cerr << "oFreqDiff: error: " << e.what() << '\n';

@@ -1,8 +1,8 @@
 #include "importers/capytaine/IsolatedRead.hpp"
 
+#include <fcntl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>

@@ -25,9 +25,9 @@ const char* nameOf(const std::pair<int, const char*> (&table)[N], int code, cons
 }
 
 const std::pair<int, const char*> typeNames[] = {
-    {NC_BYTE, "byte"},     {NC_CHAR, "char"},     {NC_SHORT, "short"},   {NC_INT, "int"},
-    {NC_FLOAT, "float"},   {NC_DOUBLE, "double"}, {NC_UBYTE, "ubyte"},   {NC_USHORT, "ushort"},
-    {NC_UINT, "uint"},     {NC_INT64, "int64"},   {NC_UINT64, "uint64"}, {NC_STRING, "string"},
+    {NC_BYTE, "byte"},   {NC_CHAR, "char"},     {NC_SHORT, "short"},   {NC_INT, "int"},
+    {NC_FLOAT, "float"}, {NC_DOUBLE, "double"}, {NC_UBYTE, "ubyte"},   {NC_USHORT, "ushort"},
+    {NC_UINT, "uint"},   {NC_INT64, "int64"},   {NC_UINT64, "uint64"}, {NC_STRING, "string"},
 };
 
 const std::pair<int, const char*> formatNames[] = {
@@ -38,7 +38,9 @@ const std::pair<int, const char*> formatNames[] = {
     {NC_FORMAT_NETCDF4_CLASSIC, "netCDF-4 classic model"},
 };
 
-const char* typeName(nc_type t) { return nameOf(typeNames, t, "user-defined"); }
+const char* typeName(nc_type t) {
+    return nameOf(typeNames, t, "user-defined");
+}
 
 NcVariable::Kind kindOf(nc_type t) {
     switch (t) {

@@ -14,7 +14,7 @@ namespace ofreq::import::wamit {
 
 struct HydrostaticData {
     int headerLines = 0;
-    MatrixX cbar;  // N x N, non-dimensional
+    MatrixX cbar;                    // N x N, non-dimensional
     std::vector<std::size_t> lines;  // N x N row-major: 1 + the line of (I,J)
 };
 

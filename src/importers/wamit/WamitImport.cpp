@@ -56,7 +56,9 @@ std::unique_ptr<TextFile> required(const std::string& path, const std::string& w
 }
 
 // Whether an option's value and the one the run printed (to its few digits) disagree.
-bool contradicts(double option, double printed) { return std::abs(option - printed) > 1e-5 * std::abs(printed); }
+bool contradicts(double option, double printed) {
+    return std::abs(option - printed) > 1e-5 * std::abs(printed);
+}
 
 // Alternative form 1's mass matrix from the run log (WAMIT's own rule): the mass is rho times the displaced
 // volume VOLX, the centre of gravity is (Xb, Yb, VCG), horizontally over the centre of buoyancy, and the

@@ -16,8 +16,8 @@ namespace ofreq::fuzz {
 // A file of this process holding the input, named with `extension` (".1", ".nc", ...); rewritten per input.
 inline std::string inputFile(const std::uint8_t* data, std::size_t size, const std::string& extension) {
     const std::string path = "/tmp/ofreq-fuzz-" + std::to_string(::getpid()) + extension;
-    std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data),
-                                                                   static_cast<std::streamsize>(size));
+    std::ofstream(path, std::ios::binary | std::ios::trunc)
+        .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
     return path;
 }
 

@@ -5,6 +5,5 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string path = ofreq::fuzz::inputFile(data, size, ".nc");
-    return ofreq::fuzz::expectOnlyInputErrors(
-        [&] { ofreq::import::capytaine::readCapytaineDataset(path, "fuzz.nc"); });
+    return ofreq::fuzz::expectOnlyInputErrors([&] { ofreq::import::capytaine::readCapytaineDataset(path, "fuzz.nc"); });
 }

@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/Errors.hpp"
 #include "../common/ImportTestSupport.hpp"
+#include "core/Errors.hpp"
 #include "importers/WaveNumber.hpp"
 #include "importers/aqwa/AqwaConventions.hpp"
 #include "importers/aqwa/AqwaImport.hpp"
@@ -37,7 +37,6 @@ Imported importAqwa(const AqwaListing& l, const TextFile& f, const std::string& 
     out.log = lines(log);
     return out;
 }
-
 
 const fs::path listingPath = fs::path(AQWA_TEST_DATA) / "ANALYSIS.LIS";
 constexpr double pi = 3.14159265358979323846;

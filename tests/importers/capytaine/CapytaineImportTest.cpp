@@ -13,8 +13,8 @@
 #include <functional>
 #include <sstream>
 
-#include "SyntheticDataset.hpp"
 #include "../common/ImportTestSupport.hpp"
+#include "SyntheticDataset.hpp"
 #include "importers/capytaine/BodyLayout.hpp"
 #include "importers/capytaine/CapytaineDataset.hpp"
 #include "importers/capytaine/CapytaineImport.hpp"
@@ -43,7 +43,6 @@ Imported convertDataset(const CapytaineDataset& ds, const ImportOptions& o) {
     out.log = lines(log);
     return out;
 }
-
 
 // A folder for this run's files, removed when the test program ends.
 struct ScratchDir {
@@ -710,8 +709,7 @@ void expectCleanFailure(const std::string& file, const Synthetic* s, const std::
 }  // namespace
 
 TEST(CapytaineBadInput, MissingFile) {
-    expectCleanFailure("missing.nc", nullptr, "",
-                       "missing.nc: cannot find the file missing.nc");
+    expectCleanFailure("missing.nc", nullptr, "", "missing.nc: cannot find the file missing.nc");
 }
 
 TEST(CapytaineBadInput, NotNetcdf) {
@@ -789,7 +787,8 @@ TEST(CapytaineBadInput, OnlyRegularFiles) {
     expectCleanFailure("folder.nc", nullptr, "", "folder.nc: found a directory, expected the file folder.nc");
     ASSERT_EQ(::mkfifo((dir / "pipe.nc").c_str(), 0600), 0);
     expectCleanFailure("pipe.nc", nullptr, "", "pipe.nc: pipe.nc is not a regular file (found a FIFO)");
-    expectCleanFailure("/dev/zero", nullptr, "", "/dev/zero: /dev/zero is not a regular file (found a character device)");
+    expectCleanFailure("/dev/zero", nullptr, "",
+                       "/dev/zero: /dev/zero is not a regular file (found a character device)");
     {
         std::ofstream(dir / "sparse.nc").close();
         fs::resize_file(dir / "sparse.nc", std::uintmax_t{2} << 30);
@@ -830,8 +829,9 @@ TEST(CapytaineBadInput, IsolatedReadReportsTheChildsFate) {
         runIsolated([] { std::vector<char> v(std::size_t{1} << 30, 1); }, "x.nc", limits);
         ADD_FAILURE() << "no error";
     } catch (const InputError& e) {
-        EXPECT_STREQ(e.what(), "x.nc: found a file the netCDF library cannot read: reading it needs more than the 64 "
-                               "MB memory limit, expected a Capytaine NetCDF dataset (a corrupt file?)");
+        EXPECT_STREQ(e.what(),
+                     "x.nc: found a file the netCDF library cannot read: reading it needs more than the 64 "
+                     "MB memory limit, expected a Capytaine NetCDF dataset (a corrupt file?)");
     }
 #endif
 }

@@ -24,9 +24,13 @@ TEST(RigidBodyFromMassMatrix, RecoversMassCentreAndInertiaOfAHandBuiltMatrix) {
     //   I_G - m S S = diag(3, 4, 5) + 2 diag(0, 1, 1) = diag(3, 6, 7)
     Matrix6 m = Matrix6::Zero();
     m.topLeftCorner<3, 3>() = 2 * Matrix3::Identity();
-    m(1, 5) = 2; m(2, 4) = -2;
-    m(5, 1) = 2; m(4, 2) = -2;
-    m(3, 3) = 3; m(4, 4) = 6; m(5, 5) = 7;
+    m(1, 5) = 2;
+    m(2, 4) = -2;
+    m(5, 1) = 2;
+    m(4, 2) = -2;
+    m(3, 3) = 3;
+    m(4, 4) = 6;
+    m(5, 5) = 7;
     const import::ImportedBody b = import::rigidBodyFromMassMatrix(m, Vector3(0, 0, 10), "test");
     EXPECT_DOUBLE_EQ(b.mass, 2);
     EXPECT_NEAR((b.centreOfMass - Vector3(1, 0, 10)).norm(), 0, 1e-14);
@@ -142,7 +146,9 @@ TEST(TextFile, ParsesFortranNumbersAndNamesTheLineOfABadField) {
 
 TEST(TextFile, SplitsLinesAtLfCrlfAndLoneCrAfterAByteOrderMark) {
     // Written by hand: BOM, then "a" CRLF "b" CR "c" LF (empty line) LF "d" with no line end.
-    const std::vector<std::string_view> lines = import::splitLines("\xEF\xBB\xBF" "a\r\nb\rc\n\nd");
+    const std::vector<std::string_view> lines = import::splitLines(
+        "\xEF\xBB\xBF"
+        "a\r\nb\rc\n\nd");
     const std::vector<std::string_view> expected{"a", "b", "c", "", "d"};
     EXPECT_EQ(lines, expected);
     // The line end after the last line does not start another; a BOM alone is an empty file.
@@ -175,9 +181,9 @@ TEST(ImporterOptions, PointListsAreWholePointsInTheirBrackets) {
         EXPECT_EQ(p[0].point, Vector3(1, 2, 3)) << one;
         EXPECT_EQ(p[0].body, std::string(one).find("float") != std::string::npos ? "float" : "") << one;
     }
-    for (const std::string& bad : {"((0 0) (-0.72 0 0 -21.29))", ")0 0 0( 0 0 1", "1 2 3 4 5 6", "((1 2 3)",
-                                   "((1 2 3) (4 5 6)", "(1 2 3))", "float (1 2 3) (4 5 6)", "((1 2 3 4))", "",
-                                   "()", "(())", "float", "float (1 2)"})
+    for (const std::string& bad :
+         {"((0 0) (-0.72 0 0 -21.29))", ")0 0 0( 0 0 1", "1 2 3 4 5 6", "((1 2 3)", "((1 2 3) (4 5 6)", "(1 2 3))",
+          "float (1 2 3) (4 5 6)", "((1 2 3 4))", "", "()", "(())", "float", "float (1 2)"})
         EXPECT_NE(optionMessage([&] { points(bad); }).find("expected x y z per body"), std::string::npos) << bad;
     // nan, inf and out-of-range numbers are numbers that are not finite, never a body's name
     for (const std::string& bad : {"nan 0 0", "(inf 0 0)", "((1e400 0 0) (0 0 0))", "float (0 -inf 0)"})

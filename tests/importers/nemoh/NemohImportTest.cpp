@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/Errors.hpp"
 #include "../common/ImportTestSupport.hpp"
+#include "core/Errors.hpp"
 #include "importers/WaveNumber.hpp"
 #include "importers/nemoh/NemohCal.hpp"
 #include "importers/nemoh/NemohConventions.hpp"
@@ -389,8 +389,7 @@ TEST(NemohImport, BodyNamesAndReferencePointsFromOptions) {
     EXPECT_EQ(imp.imported.databases[1].name, "b");
     EXPECT_EQ(imp.imported.databases[0].crossBody[0].otherName, "b");
     o.bodyNames = {"a"};
-    EXPECT_HAS(errorOf([&] { importRun(data / "twoBodies", "twoBodies", o); }),
-               "found 1 names in -bodies, expected 2");
+    EXPECT_HAS(errorOf([&] { importRun(data / "twoBodies", "twoBodies", o); }), "found 1 names in -bodies, expected 2");
     RunOptions p;
     p.referencePoints = {Vector3(0, 0, -0.4)};
     EXPECT_HAS(errorOf([&] { importRun(data / "singleBody", "singleBody", p); }),

@@ -4,8 +4,8 @@
 
 #include "WamitTestSupport.hpp"
 #include "core/CrossProduct.hpp"
-#include "importers/wamit/BodySplit.hpp"
 #include "importers/ImporterMain.hpp"
+#include "importers/wamit/BodySplit.hpp"
 #include "importers/wamit/ExcitationFile.hpp"
 #include "importers/wamit/ForceControlFile.hpp"
 #include "importers/wamit/FrequencyGrid.hpp"
@@ -285,7 +285,11 @@ TEST(MassMatrixFile, Rm3NormalizedMassMatrices) {
 TEST(CommandLine, OptionsListsAndErrors) {
     using import::ImporterCommandLine;
     double ulen = 0;
-    const import::ImporterSpec spec{"wamitToOFreq", "", "", "PREFIX", "prefix",
+    const import::ImporterSpec spec{"wamitToOFreq",
+                                    "",
+                                    "",
+                                    "PREFIX",
+                                    "prefix",
                                     "found no PREFIX, expected the WAMIT run's file prefix (PREFIX.1, ...)",
                                     {"-rho", "-g", "-bodies", "-body", "-referencePoint"},
                                     {{"-ulen", "L", [&](const std::string& v) { ulen = std::stod(v); }}}};
@@ -306,9 +310,8 @@ TEST(CommandLine, OptionsListsAndErrors) {
     EXPECT_EQ(spelt.request.referencePoints.size(), 2u);
     EXPECT_TRUE(spelt.notes.empty());
     // Capytaine's form, accepted by every importer: 'NAME (x y z)', once per body, in any order.
-    const ImporterCommandLine named =
-        parse({"wamit/rm3", "-bodies", "(float spar)", "-referencePoint", "spar (0 0 -21.29)", "-referencePoint",
-               "float (0 0 -0.72)"});
+    const ImporterCommandLine named = parse({"wamit/rm3", "-bodies", "(float spar)", "-referencePoint",
+                                             "spar (0 0 -21.29)", "-referencePoint", "float (0 0 -0.72)"});
     EXPECT_EQ(import::referencePointsByBody(named.request.referencePoints, named.request.bodies),
               (std::vector<Vector3>{Vector3(0, 0, -0.72), Vector3(0, 0, -21.29)}));
     EXPECT_EQ(import::parsePointList("(1 2 3)", "-referencePoint").front().point, Vector3(1, 2, 3));
@@ -324,7 +327,8 @@ TEST(CommandLine, OptionsListsAndErrors) {
         }
         return std::string("no error");
     };
-    EXPECT_EQ(message({}), "found no PREFIX, expected the WAMIT run's file prefix (PREFIX.1, ...) (wamitToOFreq -help)");
+    EXPECT_EQ(message({}),
+              "found no PREFIX, expected the WAMIT run's file prefix (PREFIX.1, ...) (wamitToOFreq -help)");
     EXPECT_EQ(message({"a", "-rho", "-5"}), "-rho: found '-5', expected a positive number");
     EXPECT_EQ(message({"a", "-g"}), "-g: found nothing after it, expected its value");
     EXPECT_EQ(message({"a", "-bodies", "(a a)"}), "-bodies: found the body name 'a' twice, expected distinct names");
