@@ -22,7 +22,7 @@ include(cmake/BuildSpeed.cmake)
 # bad-input and fuzz tests with `ctest -L sanitize` (.ci/run does).
 option(OFREQ_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 if(OFREQ_SANITIZE)
-  # -O1 (after the build type's -O3): what the sanitizers' authors advise, and a faster build on CI's 2 cores.
+  # -O1 (after the build type's -O2): what the sanitizers' authors advise, and a faster build on CI's 2 cores.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -O1)
   add_link_options(-fsanitize=address,undefined)
 endif()

@@ -27,8 +27,8 @@ const char* usage =
     "  -version    print the version\n";
 
 const std::vector<std::string> sharedOptions{"-body", "-bodies"};
-const ofreq::import::ImporterSpec spec{"aqwaToOFreq", "ANSYS AQWA-LINE listing -> oFreq case", usage,        "listing",
-                                       "listing",     "found no listing, expected FILE.LIS",   sharedOptions};
+const ofreq::import::ImporterSpec spec{"aqwaToOFreq", "ANSYS AQWA-LINE listing -> oFreq case", usage,         "listing",
+                                       "listing",     "found no listing, expected FILE.LIS",   sharedOptions, {}};
 
 }  // namespace
 

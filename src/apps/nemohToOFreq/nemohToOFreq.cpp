@@ -37,7 +37,7 @@ const std::vector<std::string> sharedOptions{"-bodies", "-body", "-referencePoin
 const ofreq::import::ImporterSpec spec{"nemohToOFreq", "NEMOH run -> oFreq case",
                                        usage,          "NEMOH_DIR",
                                        "NEMOH run",    "found no NEMOH directory, expected NEMOH_DIR",
-                                       sharedOptions};
+                                       sharedOptions,  {}};
 
 }  // namespace
 

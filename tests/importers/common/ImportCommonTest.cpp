@@ -175,18 +175,18 @@ TEST(ImporterOptions, PointListsAreWholePointsInTheirBrackets) {
     ASSERT_EQ(two.size(), 2u);
     EXPECT_EQ(two[0].body, "");
     EXPECT_EQ(two[1].point.z(), -21.29);
-    for (const std::string& one : {"(1 2 3)", "1 2 3", "float (1 2 3)", "float 1 2 3", " float ( 1 2 3 ) "}) {
+    for (const char* one : {"(1 2 3)", "1 2 3", "float (1 2 3)", "float 1 2 3", " float ( 1 2 3 ) "}) {
         const std::vector<import::ReferencePoint> p = points(one);
         ASSERT_EQ(p.size(), 1u) << one;
         EXPECT_EQ(p[0].point, Vector3(1, 2, 3)) << one;
         EXPECT_EQ(p[0].body, std::string(one).find("float") != std::string::npos ? "float" : "") << one;
     }
-    for (const std::string& bad :
+    for (const char* bad :
          {"((0 0) (-0.72 0 0 -21.29))", ")0 0 0( 0 0 1", "1 2 3 4 5 6", "((1 2 3)", "((1 2 3) (4 5 6)", "(1 2 3))",
           "float (1 2 3) (4 5 6)", "((1 2 3 4))", "", "()", "(())", "float", "float (1 2)"})
         EXPECT_NE(optionMessage([&] { points(bad); }).find("expected x y z per body"), std::string::npos) << bad;
     // nan, inf and out-of-range numbers are numbers that are not finite, never a body's name
-    for (const std::string& bad : {"nan 0 0", "(inf 0 0)", "((1e400 0 0) (0 0 0))", "float (0 -inf 0)"})
+    for (const char* bad : {"nan 0 0", "(inf 0 0)", "((1e400 0 0) (0 0 0))", "float (0 -inf 0)"})
         EXPECT_NE(optionMessage([&] { points(bad); }).find("expected a finite number (m)"), std::string::npos) << bad;
 }
 
@@ -194,7 +194,7 @@ TEST(ImporterOptions, NameListsAreOneBracketedListOrBareNames) {
     const auto names = [](const std::string& text) { return import::parseNameList(text, "-bodies"); };
     EXPECT_EQ(names("(float spar)"), (std::vector<std::string>{"float", "spar"}));
     EXPECT_EQ(names("float spar"), (std::vector<std::string>{"float", "spar"}));
-    for (const std::string& bad : {"(a))", "((a)", "(a (b))", "a)", "(a"})
+    for (const char* bad : {"(a))", "((a)", "(a (b))", "a)", "(a"})
         EXPECT_NE(optionMessage([&] { names(bad); }).find("expected a list of names '(a b ...)'"), std::string::npos)
             << bad;
     EXPECT_NE(optionMessage([&] { names("()"); }).find("found an empty list"), std::string::npos);
