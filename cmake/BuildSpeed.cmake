@@ -33,9 +33,9 @@ set(OFREQ_PRECOMPILED
 set(OFREQ_TEST_OPTIMISATION -O0)
 
 # Release builds at -O2, not CMake's -O3 (as Debian builds its packages): most of a clean build was -O3's code
-# generation for Eigen's templates. The results do not change: without -ffast-math GCC neither reassociates nor
-# contracts floating-point operations at any -O level (ISO -std=c++17 sets -ffp-contract=off), and ctest identity
-# is byte-identical; a 4,000-frequency, 7-heading two-body run took the same time (2.5 s) at both levels.
+# generation for Eigen's templates. The results do not change: without -ffast-math GCC reassociates no
+# floating-point operation at any -O level, and contracts a*b+c into an FMA (only where -march gives one; x86-64's
+# baseline has none) at -O2 as at -O3; ctest identity is byte-identical; a 4,000-frequency, 7-heading two-body run took the same time (2.5 s) at both levels.
 string(REGEX REPLACE "(^| )-O3( |$)" "\\1-O2\\2" CMAKE_CXX_FLAGS_RELEASE "${CMAKE_CXX_FLAGS_RELEASE}")
 
 # Every library and program reuses ofreqCore's precompiled header, every GoogleTest program testPrecompiled's

@@ -27,6 +27,12 @@ add_test(NAME includeGraphSelftest
 add_test(NAME codeShape COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/quality/check_code_shape.py)
 add_test(NAME codeShapeSelftest
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/quality/check_code_shape.py --selftest)
+# Every C++ file of src/, tests/ and bench/ formatted as .clang-format says (clang-format 14); the self-test
+# proves the check can fail.
+add_test(NAME clangFormat
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/quality/check_format.py ${PROJECT_SOURCE_DIR})
+add_test(NAME clangFormatSelftest
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/quality/check_format.py --selftest)
 
 # Reference cases in cases/, listed with their tolerances in tests/regression.yaml.
 add_test(NAME regression

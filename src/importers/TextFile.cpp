@@ -13,8 +13,10 @@ bool parseNumber(std::string_view f, double& value) {
     if (f.empty()) return false;
     char buf[64];
     if (f.size() >= sizeof buf) return false;
+    const std::size_t start = f[0] == '+' ? 1 : 0;
+    if (start == 1 && f.size() > 1 && (f[1] == '+' || f[1] == '-')) return false;  // "+-5": one sign at most
     std::size_t n = 0;
-    for (std::size_t i = (f[0] == '+' ? 1 : 0); i < f.size(); ++i) buf[n++] = (f[i] == 'D' || f[i] == 'd') ? 'e' : f[i];
+    for (std::size_t i = start; i < f.size(); ++i) buf[n++] = (f[i] == 'D' || f[i] == 'd') ? 'e' : f[i];
     const auto r = std::from_chars(buf, buf + n, value);
     return r.ec == std::errc() && r.ptr == buf + n && n > 0;
 }

@@ -52,7 +52,7 @@ EXCEPTIONS = {
 
 # ---------------------------------------------------------------------------------------------------- rule 1
 
-LIZARD_WARNING = re.compile(r"^(?P<file>.+?):(?P<line>\d+): warning: (?P<name>\S+) has (?P<nloc>\d+) NLOC, "
+LIZARD_WARNING = re.compile(r"^(?P<file>.+?):(?P<line>\d+): warning: (?P<name>.+?) has (?P<nloc>\d+) NLOC, "
                             r"(?P<ccn>\d+) CCN, \d+ token, \d+ PARAM, (?P<length>\d+) length")
 
 
@@ -63,13 +63,16 @@ def function_size_breaches(src):
         run = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
     except subprocess.TimeoutExpired:
         return ["lizard did not finish in 600 s"]
-    if run.returncode not in (0, 1) or "No module named lizard" in run.stderr:
+    # lizard exits 1 when it warns, and so does Python on an uncaught exception: a traceback is a failure.
+    if run.returncode not in (0, 1) or "No module named lizard" in run.stderr or "Traceback" in run.stderr:
         return ["cannot run lizard (%s): install tests/requirements.txt (bin/tools/ensureDependencies)"
                 % (run.stderr.strip().splitlines() or ["exit status %d" % run.returncode])[-1]]
     breaches = []
     for line in run.stdout.splitlines():
         m = LIZARD_WARNING.match(line.strip())
         if not m:
+            if ": warning: " in line:  # a warning this script cannot read must not pass unseen
+                breaches.append("cannot read lizard's line: " + line.strip())
             continue
         if m["name"] in EXCEPTIONS:
             continue
@@ -218,6 +221,11 @@ def repeated_runs(src):
 
 
 def check(src):
+    files = list(source_files(src))
+    if not files:
+        print("codeShape: no .cpp/.hpp file under %s" % src)
+        return 1
+    print("codeShape: %d files checked" % len(files))
     breaches = function_size_breaches(src)
     runs = repeated_runs(src)
     for b in breaches:
@@ -232,6 +240,9 @@ SELFTEST_FILES = {
     "long.cpp": "int longFunction(int x) {\n" + "".join("    x = x * 3 + %d;\n" % k for k in range(78)) + "    return x;\n}\n",
     "complex.cpp": "int complexFunction(int x) {\n" + "".join("    if (x == %d) x += %d;\n" % (k, k + 1) for k in range(20))
                    + "    return x;\n}\n",
+    # lizard names an operator with spaces ("Table::operator ( )"): it must be reported like any function.
+    "operator.cpp": "struct Table {\n    int operator()(int x) const;\n};\nint Table::operator()(int x) const {\n"
+                    + "".join("    if (x == %d) x += %d;\n" % (k, k + 1) for k in range(20)) + "    return x;\n}\n",
     # Rule 2: a six-line run twice, identically; and renamed.
     "copyA.cpp": """namespace ofreq {
 double meanOfSquares(const std::vector<double>& values) {
@@ -296,7 +307,8 @@ def selftest():
             ("the identical run", any(r.startswith("copyA.cpp:2-8 ~ copyB.cpp:3-9 (identical)") for r in runs)),
             ("the renamed run", any(r.startswith("renamedA.cpp:1-6 ~ renamedB.cpp:1-6 (same shape)") for r in runs)),
             ("no 5-line run", not any("shortA.cpp" in r for r in runs)),
-            ("nothing else", len(breaches) == 2 and len(runs) == 2),
+            ("the CCN-21 operator()", any("operator" in b and "complexity 21" in b for b in breaches)),
+            ("nothing else", len(breaches) == 3 and len(runs) == 2),
         ]
         for what, ok in expect:
             print(("ok: " if ok else "FAILED: ") + what)

@@ -39,6 +39,8 @@ for folder in ("src", "tests", "bench"):
         dirs.sort()
         files += sorted(os.path.join(root, n) for n in names if n.endswith((".cpp", ".hpp", ".h")))
 
+if not files:
+    sys.exit(f"clangFormat: no C++ file under {top}/src, tests or bench")
 bad = []
 for f in files:
     with open(f, "rb") as fh:

@@ -130,6 +130,11 @@ TEST(TextFile, ParsesFortranNumbersAndNamesTheLineOfABadField) {
     EXPECT_TRUE(import::parseNumber("+2E-1", v));
     EXPECT_DOUBLE_EQ(v, 0.2);
     EXPECT_FALSE(import::parseNumber("1.5x", v));
+    // One sign at most: from_chars takes "-5" after the stripped '+', so "+-5" read as -5 before.
+    EXPECT_FALSE(import::parseNumber("+-5", v));
+    EXPECT_FALSE(import::parseNumber("++5", v));
+    EXPECT_TRUE(import::parseNumber("-5", v));
+    EXPECT_DOUBLE_EQ(v, -5);
     const auto tmp = std::filesystem::temp_directory_path() / "ofreq-import-common-text";
     std::ofstream(tmp) << "1 2 3\n4 NaN 6\n";
     import::TextFile f(tmp, "data.1");
