@@ -63,7 +63,8 @@ add_library(ofreqDictionary STATIC
 target_link_libraries(ofreqDictionary PUBLIC ofreqCore)
 
 # The hydrodynamic database (constant/hydroData): reading, interpolation, symmetry.
-add_library(ofreqHydro STATIC src/hydro/HydroDatabase.cpp src/hydro/Interpolation.cpp src/hydro/Symmetry.cpp)
+add_library(ofreqHydro STATIC src/hydro/HydroDatabase.cpp src/hydro/HydroDatabaseWriter.cpp src/hydro/Interpolation.cpp
+                              src/hydro/Symmetry.cpp)
 target_link_libraries(ofreqHydro PUBLIC ofreqDictionary)
 
 add_library(ofreqModel STATIC

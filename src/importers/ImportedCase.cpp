@@ -13,6 +13,7 @@
 #include "core/ListText.hpp"
 #include "core/NumberFormat.hpp"
 #include "core/Text.hpp"
+#include "hydro/HydroDatabaseWriter.hpp"
 
 namespace ofreq::import {
 namespace fs = std::filesystem;
@@ -43,58 +44,6 @@ ImportedBody rigidBodyFromMassMatrix(const Matrix6& m, const Vector3& referenceP
 
 namespace {
 
-void num(std::string& s, double x) {
-    appendNumber(s, x, 17);
-}
-
-void matrixText(std::string& s, const MatrixX& m, const char* indent) {
-    appendListOfLists(s, m.rows(), m.cols(), indent,
-                      [&](std::string& t, Eigen::Index i, Eigen::Index j) { num(t, m(i, j)); });
-}
-
-void series(std::string& s, const char* keyword, const std::vector<MatrixX>& ms, const char* indent) {
-    s += indent;
-    s += keyword;
-    s += "\n";
-    s += indent;
-    s += "(\n";
-    std::string inner = std::string(indent) + "    ";
-    for (const MatrixX& m : ms) {
-        s += inner;
-        matrixText(s, m, inner.c_str());
-        s += "\n";
-    }
-    s += indent;
-    s += ");\n";
-}
-
-// addedMassZero and addedMassInfinite, each when present.
-void limits(std::string& s, const MatrixX& zero, const MatrixX& infinite, const char* indent) {
-    for (const auto& [key, m] : {std::pair{"addedMassZero ", &zero}, std::pair{"addedMassInfinite ", &infinite}}) {
-        if (m->size() == 0) continue;
-        s += indent;
-        s += key;
-        matrixText(s, *m, indent);
-        s += ";\n";
-    }
-}
-
-std::string dofsText(const std::vector<Dof>& dofs) {
-    std::string s = "(";
-    for (std::size_t i = 0; i < dofs.size(); ++i) s += (i ? " " : "") + std::string(dofName(dofs[i]));
-    return s + ")";
-}
-
-std::string vec(const Vector3& v) {
-    std::string s = "(";
-    num(s, v.x());
-    s += ' ';
-    num(s, v.y());
-    s += ' ';
-    num(s, v.z());
-    return s + ")";
-}
-
 std::string foamHeader(const char* cls, const char* location, const std::string& object) {
     return foamFileHeader(cls, location, object);
 }
@@ -124,7 +73,7 @@ void inertiaText(std::string& s, const ImportedBody& b) {
         if (!used[static_cast<std::size_t>(c)]) continue;
         if (n++ || !all) s += ' ';
         if (!all) s += std::string(inertiaNames[c]) + ' ';
-        num(s, b.inertia(inertiaRow[c], inertiaCol[c]));
+        appendExact(s, b.inertia(inertiaRow[c], inertiaCol[c]));
         if (!all) s += ';';
     }
     s += all ? ");\n" : " }\n";
@@ -137,69 +86,6 @@ std::string usedInertiaComponents(const std::vector<Dof>& dofs) {
     std::string s;
     for (int c = 0; c < 6; ++c)
         if (used[static_cast<std::size_t>(c)]) s += (s.empty() ? "" : " ") + std::string(inertiaNames[c]);
-    return s;
-}
-
-std::string hydroDataText(const HydroDatabase& db) {
-    std::string s = foamHeader("hydroData", "constant/hydroData", db.name);
-    s += "// Written by an oFreq importer; layout in docs/hydro-data.md. SI units, exp(+i omega t).\n\n";
-    s += "metadata\n{\n";
-    for (const std::string& line : db.metadata) s += "    " + line + ";\n";
-    s += "}\n\ndofs            " + dofsText(db.dofs) + ";\nreferencePoint  " + vec(db.referencePoint) +
-         ";\nfrequencies     (";
-    for (std::size_t k = 0; k < db.frequencies.size(); ++k) {
-        if (k) s += ' ';
-        num(s, db.frequencies[k]);
-    }
-    s += ");\ndirections      (";
-    for (std::size_t k = 0; k < db.directions.size(); ++k) {
-        if (k) s += ' ';
-        num(s, db.directions[k]);
-    }
-    s += ");\n";
-    if (db.symmetry != HydroSymmetry::none)
-        s += "symmetry        " + std::string(symmetryName(db.symmetry)) + ";  // requested with -symmetry\n";
-    s += "\nhydrostaticStiffness ";
-    matrixText(s, db.hydrostaticStiffness, "");
-    s += ";\n\n";
-    series(s, "addedMass", db.addedMass, "");
-    limits(s, db.addedMassZero, db.addedMassInfinite, "");
-    s += "\n";
-    series(s, "damping", db.damping, "");
-    s += "\nexcitation\n(\n";
-    for (const MatrixXc& e : db.excitation) {
-        s += "    (\n";
-        for (Eigen::Index k = 0; k < e.cols(); ++k) {
-            s += "        (";
-            for (Eigen::Index i = 0; i < e.rows(); ++i) {
-                if (i) s += ' ';
-                s += '(';
-                num(s, e(i, k).real());
-                s += ' ';
-                num(s, e(i, k).imag());
-                s += ')';
-            }
-            s += ")\n";
-        }
-        s += "    )\n";
-    }
-    s += ");\n";
-    if (!db.crossBody.empty()) {
-        s += "\ncrossBody\n{\n";
-        for (const HydroCrossBlock& c : db.crossBody) {
-            s += "    " + c.otherName + "\n    {\n";
-            series(s, "addedMass", c.addedMass, "        ");
-            series(s, "damping", c.damping, "        ");
-            if (c.stiffness.size() > 0) {
-                s += "        stiffness ";
-                matrixText(s, c.stiffness, "        ");
-                s += ";\n";
-            }
-            limits(s, c.addedMassZero, c.addedMassInfinite, "        ");
-            s += "    }\n";
-        }
-        s += "}\n";
-    }
     return s;
 }
 
@@ -218,11 +104,12 @@ std::string bodiesText(const std::vector<ImportedBody>& bodies, const std::strin
     for (const ImportedBody& b : bodies) {
         openEntry(s, b.name, b.comment);
         s += "    mass            ";
-        num(s, b.mass);
+        appendExact(s, b.mass);
         s += ";\n";
         inertiaText(s, b);
-        s += "    centreOfMass    " + vec(b.centreOfMass) + ";\n    referencePoint  " + vec(b.referencePoint) + ";\n";
-        if (!b.dofs.empty()) s += "    dofs            " + dofsText(b.dofs) + ";\n";
+        s += "    centreOfMass    " + vectorText(b.centreOfMass) + ";\n    referencePoint  " +
+             vectorText(b.referencePoint) + ";\n";
+        if (!b.dofs.empty()) s += "    dofs            " + dofListText(b.dofs) + ";\n";
         if (!b.hydroBody.empty()) s += "    hydroBody       " + b.hydroBody + ";\n";
         if (!b.forces.empty()) {
             s += "    forces          (";
@@ -241,7 +128,7 @@ std::string forcesText(const std::vector<ImportedForce>& forces, const std::stri
         s += "    type    reactive;\n";
         for (const auto& [order, m] : f.orders) {
             s += "    order" + std::to_string(order) + "  ";
-            matrixText(s, m, "    ");
+            appendMatrix(s, m, "    ");
             s += ";\n";
         }
         s += "}\n";

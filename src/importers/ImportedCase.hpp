@@ -40,8 +40,6 @@ struct ImportedCase {
 // std::runtime_error (with `what`) when the matrix does not have that form to 1e-6 of its size.
 ImportedBody rigidBodyFromMassMatrix(const Matrix6& m, const Vector3& referencePoint, const std::string& what);
 
-// The text of constant/hydroData/<db.name> (class hydroData; docs/hydro-data.md), numbers to 17 digits.
-std::string hydroDataText(const HydroDatabase& db);
 // constant/bodies: the inertia of a body with a DOF subset as the components its rotations use ({ Iyy ...; },
 // docs/case-format.md), none for a body that only translates.
 std::string bodiesText(const std::vector<ImportedBody>& bodies, const std::string& header);

@@ -10,6 +10,7 @@
 #include "core/Errors.hpp"
 #include "dictionary/Parser.hpp"
 #include "dictionary/ValueReader.hpp"
+#include "hydro/HydroDatabaseWriter.hpp"
 #include "importers/ImportText.hpp"
 #include "importers/ImportedCase.hpp"
 #include "importers/ImporterMain.hpp"
@@ -60,7 +61,7 @@ TEST(HydroDataText, ReadsBackExactly) {
     db.addedMassInfinite = (MatrixX(2, 2) << -1, 0.1, 0.7, 1e300).finished();
     const auto tmp = std::filesystem::temp_directory_path() / "ofreq-import-common";
     std::filesystem::create_directories(tmp);
-    std::ofstream(tmp / "box") << import::hydroDataText(db);
+    std::ofstream(tmp / "box") << hydroDataText(db);
     const HydroDatabase back = readHydroDatabase(dict::parseFile(tmp, "box", "hydroData/box"), "box");
     EXPECT_EQ(back.dofs, db.dofs);
     EXPECT_EQ(back.referencePoint, db.referencePoint);
